@@ -1,0 +1,102 @@
+cmake_minimum_required(VERSION 3.18)
+project(infoground VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+
+find_package(Torch REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+find_library(OSMESA_LIB OSMesa REQUIRED)
+find_path(HTTPLIB_INCLUDE httplib.h REQUIRED)
+
+# Torch's CMake config adds flags we do not want on non-torch targets; we
+# link it only where a stage needs networks (see ig_stage TORCH).
+set(IG_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ folder with fixtures")
+configure_file(src/core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
+
+# One static library per pipeline stage, sources globbed from src/<stage>/,
+# so adding a file never needs a CMake edit. A stage depends only on stages
+# to its left (docs/architecture.md).
+function(ig_stage name)
+  cmake_parse_arguments(S "TORCH" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  if(NOT srcs)  # a stage with no sources yet still links
+    set(srcs ${CMAKE_BINARY_DIR}/generated/empty_${name}.cpp)
+    file(WRITE ${srcs} "")
+  endif()
+  add_library(ig_${name} STATIC ${srcs})
+  target_include_directories(ig_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(ig_${name} PUBLIC ${S_DEPS})
+  target_compile_options(ig_${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  if(S_TORCH)
+    target_link_libraries(ig_${name} PUBLIC ${TORCH_LIBRARIES})
+    # <torch/torch.h> costs ~16 s per file here: precompile it once per stage.
+    target_precompile_headers(ig_${name} PRIVATE <torch/torch.h>)
+  endif()
+endfunction()
+
+set(H5_LIBS ${HDF5_CXX_LIBRARIES} ${HDF5_C_LIBRARIES})
+ig_stage(core   DEPS nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(ig_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(ig_core PRIVATE IG_DATA_DIR="${CMAKE_SOURCE_DIR}")
+ig_stage(data   DEPS ig_core ${H5_LIBS})
+ig_stage(sim    DEPS ig_data mujoco::mujoco ${OSMESA_LIB} PNG::PNG)
+ig_stage(concepts DEPS ig_core)
+target_include_directories(ig_concepts SYSTEM PUBLIC ${HTTPLIB_INCLUDE})
+ig_stage(vlm    DEPS ig_data ig_concepts)
+ig_stage(clip   TORCH DEPS ig_vlm ig_sim PNG::PNG ZLIB::ZLIB)
+ig_stage(ground TORCH DEPS ig_vlm)
+
+# The program. Subcommands register themselves (src/cli/command.h), so the
+# cli sources go straight into the executable where static registrars survive.
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(infoground ${cli_srcs})
+target_link_libraries(infoground PRIVATE ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core CLI11::CLI11)
+
+# Tests: tests/<stage>/*.cpp become one executable per stage.
+enable_testing()
+include(GoogleTest)
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tests/*)
+foreach(dir ${test_dirs})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(stage ${dir} NAME)
+    file(GLOB tsrcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+    set(libs ig_${stage})
+    if(stage STREQUAL "cli")
+      set(libs ig_ground ig_clip ig_sim)
+    endif()
+    if(tsrcs AND (TARGET ig_${stage} OR stage STREQUAL "cli"))
+      add_executable(test_${stage} ${tsrcs})
+      target_link_libraries(test_${stage} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+      target_compile_definitions(test_${stage} PRIVATE
+        IG_SHARED_DIR="${IG_SHARED_DIR}" IG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+        IG_BINARY_DIR="${CMAKE_BINARY_DIR}" IG_PROGRAM="$<TARGET_FILE:infoground>")
+      gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    endif()
+  endif()
+endforeach()
+# CLI tests run the real program.
+if(TARGET test_cli)
+  add_dependencies(test_cli infoground)
+endif()
+
+# Benchmarks: bench/*.cpp, each its own program.
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+foreach(b ${bench_srcs})
+  get_filename_component(bn ${b} NAME_WE)
+  add_executable(${bn} ${b})
+  target_link_libraries(${bn} PRIVATE ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core benchmark::benchmark)
+endforeach()

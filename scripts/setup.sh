@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs every Debian package infoground needs. Idempotent: a second run
+# installs nothing and exits quickly.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libtorch-dev            # every network (LibTorch 1.13)
+  libopenblas0-pthread    # without it LibTorch falls back to reference BLAS (~8x slower)
+  libmujoco-dev           # physics (MuJoCo 2.2.2)
+  libqhull-dev            # MuJoCo's CMake config names /usr/include/libqhull_r
+  libosmesa6-dev          # offscreen rendering
+  libhdf5-dev             # demonstration and score files
+  nlohmann-json3-dev      # JSON files
+  libcli11-dev            # command line
+  libcpp-httplib-dev      # LLM client (and the test server)
+  libgtest-dev            # unit tests
+  libbenchmark-dev        # benchmarks
+  libpng-dev              # PNG pictures (docs, CLIP inputs)
+  zlib1g-dev              # gzip'd BPE vocabulary
+  python3-h5py            # tests cross-check our HDF5 files with an independent reader (/usr/bin/python3)
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

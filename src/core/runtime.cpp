@@ -1,0 +1,24 @@
+#include "core/runtime.h"
+
+#include <malloc.h>
+
+#include <thread>
+
+namespace ig {
+
+static int g_threads = 0;
+
+void tune_malloc() {
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+
+void set_num_threads(int n) { g_threads = n; }
+
+int num_threads() {
+  if (g_threads > 0) return g_threads;
+  const unsigned hc = std::thread::hardware_concurrency();
+  return hc > 0 ? static_cast<int>(hc) : 1;
+}
+
+}  // namespace ig
