@@ -1,0 +1,162 @@
+#include "ground/ksl_trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "core/runtime.h"
+#include "ground/loss_compat.h"
+#include "ground/loss_entropy.h"
+#include "ground/loss_infoboost.h"
+#include "ground/loss_order.h"
+#include "ground/soft_index.h"
+
+namespace ig::ground {
+
+void validate(const KslTrainOptions& o) {
+  if (o.epochs < 1) fail("--epochs", "must be >= 1");
+  if (o.batch < 1) fail("--batch", "must be >= 1");
+  if (!(o.lr > 0)) fail("--lr", "must be > 0");
+  if (!(o.weight_decay >= 0)) fail("--weight-decay", "must be >= 0");
+  if (!(o.dt >= 0)) fail("--dt", "must be >= 0");
+  if (!(o.dt2 > o.dt)) fail("--dt2", "must be larger than --dt (Δt < Δt')");
+  if (!(o.lambda_info >= 0) || !(o.lambda_ent >= 0) || !(o.lambda_order >= 0))
+    fail("--lambda-*", "weights must be >= 0");
+  if (!(o.margin >= 0 && o.margin < 5)) fail("--margin", "must be in [0, 5) frames (paper: n < 5)");
+  if (!(o.alternate_fraction >= 0 && o.alternate_fraction <= 1)) fail("--alternate", "must be in [0, 1]");
+  if (o.width < 1 || o.mlp_width < 1 || o.conv_layers < 1) fail("--width", "network widths must be >= 1");
+  if (o.kernel < 1 || o.kernel % 2 == 0) fail("--kernel", "must be odd and >= 1");
+  if (!(o.dropout >= 0 && o.dropout < 1)) fail("--dropout", "must be in [0, 1)");
+}
+
+void schedule_terms(const KslTrainOptions& o, int64_t epoch, bool& ent_on, bool& order_on) {
+  const auto alt_epochs = static_cast<int64_t>(std::llround(o.alternate_fraction * static_cast<double>(o.epochs)));
+  if (epoch < alt_epochs) {
+    ent_on = epoch % 2 == 0;
+    order_on = !ent_on;
+  } else {
+    ent_on = order_on = true;
+  }
+}
+
+// Fisher-Yates with an explicit generator: the same order on every
+// platform (std::shuffle's algorithm is implementation-defined).
+static void shuffle(std::vector<int64_t>& v, std::mt19937_64& rng) {
+  for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng() % i]);
+}
+
+KslResult infer_ksl(KslNet& net, const TrajectoryFeatures& data) {
+  torch::NoGradGuard ng;
+  net->eval();
+  const int64_t N = data.N(), K = data.K();
+  KslResult r;
+  r.index.assign(N, std::vector<int64_t>(K));
+  r.index_normalised = r.index;
+  r.probability.assign(N, std::vector<double>(K));
+  r.soft_index = r.probability;
+  const int64_t chunk = 256;
+  for (int64_t s = 0; s < N; s += chunk) {
+    const int64_t n = std::min(chunk, N - s);
+    auto p = torch::softmax(net->forward(data.features.narrow(0, s, n), data.concepts), -1);  // [n,K,T]
+    auto th = soft_index(p);  // [n, K]
+    for (int64_t i = 0; i < n; ++i)
+      for (int64_t k = 0; k < K; ++k) {
+        const double t = th[i][k].item<double>();
+        const int64_t j = std::clamp<int64_t>(std::llround(t), 0, data.T - 1);
+        r.index_normalised[s + i][k] = j;
+        r.index[s + i][k] = index_to_own_length(j, data.T, data.lengths[s + i], data.mode);
+        r.soft_index[s + i][k] = t;
+        const int64_t a = std::max<int64_t>(0, j - kConfidenceRadius), b = std::min(data.T - 1, j + kConfidenceRadius);
+        r.probability[s + i][k] = p[i][k].slice(0, a, b + 1).sum().item<double>();
+      }
+  }
+  return r;
+}
+
+KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
+                    const std::function<void(int64_t, const EpochLog&)>& on_epoch) {
+  validate(o);
+  torch::set_num_threads(ig::num_threads());
+  torch::manual_seed(o.seed);
+  std::mt19937_64 rng(o.seed);
+
+  KslNetOptions no;
+  no.state_dim = data.features.size(2);
+  no.concept_dim = data.concepts.size(1);
+  no.length = data.T;
+  no.width = o.width;
+  no.conv_layers = o.conv_layers;
+  no.kernel = o.kernel;
+  no.mlp_width = o.mlp_width;
+  no.dropout = o.dropout;
+  KslNet net(no);
+  torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr).weight_decay(o.weight_decay));
+
+  const int64_t N = data.N();
+  const int64_t steps_per_epoch = (N + o.batch - 1) / o.batch;
+  const int64_t total_steps = steps_per_epoch * o.epochs;
+  std::vector<int64_t> order(N);
+  std::iota(order.begin(), order.end(), 0);
+
+  KslResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  Progress progress("ground: training KSL-Net", o.epochs, "epoch");
+  int64_t step = 0;
+  for (int64_t e = 0; e < o.epochs; ++e) {
+    net->train();
+    EpochLog log;
+    schedule_terms(o, e, log.ent_on, log.order_on);
+    shuffle(order, rng);
+    for (int64_t s = 0; s < steps_per_epoch; ++s, ++step) {
+      const double lr = 0.5 * o.lr * (1.0 + std::cos(M_PI * static_cast<double>(step) / total_steps));
+      for (auto& g : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
+      const int64_t b0 = s * o.batch, n = std::min(o.batch, N - b0);
+      auto idx = torch::from_blob(order.data() + b0, {n}, torch::kLong).clone();
+      auto logits = net->forward(data.features.index_select(0, idx), data.concepts);  // [n,K,T]
+      auto log_p = torch::log_softmax(logits, -1);
+      auto t_hat = soft_index(log_p.exp());
+      auto comp = loss_compat(data.fc.index_select(0, idx), t_hat);
+      auto total = comp;
+      torch::Tensor info, ent, ord;
+      if (o.lambda_info > 0) {
+        info = loss_infoboost(data.states.index_select(0, idx), t_hat, o.dt, o.dt2);
+        total = total + o.lambda_info * info;
+      }
+      if (log.ent_on && o.lambda_ent > 0) {
+        ent = loss_entropy(log_p);
+        total = total + o.lambda_ent * ent;
+      }
+      if (log.order_on && o.lambda_order > 0) {
+        ord = loss_order(t_hat, o.margin);
+        total = total + o.lambda_order * ord;
+      }
+      opt.zero_grad();
+      total.backward();
+      opt.step();
+      log.total += total.item<double>();
+      log.comp += comp.item<double>();
+      if (info.defined()) log.info += info.item<double>();
+      if (ent.defined()) log.ent += ent.item<double>();
+      if (ord.defined()) log.order += ord.item<double>();
+    }
+    for (double* v : {&log.total, &log.comp, &log.info, &log.ent, &log.order}) *v /= steps_per_epoch;
+    if (!std::isfinite(log.total))
+      fail("ground", "training", "loss became non-finite in epoch " + std::to_string(e + 1));
+    r.history.push_back(log);
+    if (on_epoch) on_epoch(e, log);
+    progress.advance();
+  }
+  progress.finish();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  KslResult inf = infer_ksl(net, data);
+  inf.history = std::move(r.history);
+  inf.train_seconds = secs;
+  inf.parameters = net->parameter_count();
+  return inf;
+}
+
+}  // namespace ig::ground

@@ -1,0 +1,75 @@
+#pragma once
+// Training KSL-Net on one data set and reading out its key states (paper
+// §2.4, A.5; method.md §2). All trajectories are used (the output is the
+// grounding of this very data, no split). Deterministic for a seed and a
+// fixed thread count: torch::manual_seed(seed) drives initialisation and
+// dropout, a separate mt19937_64(seed) the batch order.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ground/ksl_net.h"
+#include "ground/trajectory_features.h"
+
+namespace ig::ground {
+
+struct KslTrainOptions {
+  int64_t epochs = 200;     // paper A.5
+  int64_t batch = 20;       // trajectories per step, paper A.5
+  double lr = 5e-4;         // Adam, cosine-annealed to 0 over all steps
+  double weight_decay = 1e-3;
+  // Information boost (frames at the normalised length): states 2 frames
+  // before a key are compared with those 8 frames before (docs/ksl-net.md).
+  double dt = 2.0, dt2 = 8.0;
+  double lambda_info = 0.3;   // 0 = the paper's "Only-VLM" ablation (ksl-vlm-only)
+  double lambda_ent = 0.1;
+  double lambda_order = 1.0;
+  double margin = 2.0;        // n < 5 frames
+  // Alternating schedule (A.5): during the first `alternate_fraction` of the
+  // epochs, even epochs use entropy only and odd epochs order only.
+  double alternate_fraction = 0.5;
+  uint64_t seed = 0;
+  // Network widths (the rest of KslNetOptions comes from the data).
+  int64_t width = 64, conv_layers = 3, kernel = 5, mlp_width = 128;
+  double dropout = 0.3;
+};
+
+// Mean loss terms over one epoch's steps (weighted terms before λ).
+struct EpochLog {
+  double total = 0, comp = 0, info = 0, ent = 0, order = 0;
+  bool ent_on = true, order_on = true;
+};
+
+// Inference reads the key off the soft index the losses trained, round(t̂),
+// not argmax p: p often stays multi-modal while t̂ sits on the key
+// (docs/ksl-net.md has the measurement). Its confidence is the mass of p
+// within ±kConfidenceRadius frames of round(t̂).
+constexpr int64_t kConfidenceRadius = 2;
+
+struct KslResult {
+  // [N][K]: key index at the trajectory's own length, at the normalised
+  // length T, and the confidence (mass of p near it).
+  std::vector<std::vector<int64_t>> index;
+  std::vector<std::vector<int64_t>> index_normalised;
+  std::vector<std::vector<double>> probability;
+  std::vector<std::vector<double>> soft_index;  // t̂ at length T (diagnostics)
+  std::vector<EpochLog> history;
+  double train_seconds = 0;
+  int64_t parameters = 0;
+};
+
+// Which terms are active in epoch e (0-based) under the alternating schedule.
+void schedule_terms(const KslTrainOptions& o, int64_t epoch, bool& ent_on, bool& order_on);
+
+// Checks option values (ig::Error naming the flag).
+void validate(const KslTrainOptions& o);
+
+// Trains and infers. `on_epoch` (optional) is called after every epoch.
+KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
+                    const std::function<void(int64_t, const EpochLog&)>& on_epoch = {});
+
+// Inference only: round(t̂) per trajectory and concept, mapped back.
+KslResult infer_ksl(KslNet& net, const TrajectoryFeatures& data);
+
+}  // namespace ig::ground

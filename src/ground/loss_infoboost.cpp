@@ -1,0 +1,21 @@
+#include "ground/loss_infoboost.h"
+
+#include "ground/soft_index.h"
+
+namespace ig::ground {
+
+torch::Tensor batch_state_variance(const torch::Tensor& states, const torch::Tensor& t) {
+  auto s = interpolate_at(states, t);  // [B, K, S]
+  // Population variance over the batch (dim 0); a batch of one has none.
+  auto var = s.var(/*dim=*/0, /*unbiased=*/false);  // [K, S]
+  return var.mean(/*dim=*/1).sum();
+}
+
+torch::Tensor loss_infoboost(const torch::Tensor& states, const torch::Tensor& t_hat, double dt, double dt2) {
+  TORCH_CHECK(states.dim() == 3 && t_hat.dim() == 2 && states.size(0) == t_hat.size(0),
+              "loss_infoboost: states [B,T,S] and t_hat [B,K] expected");
+  TORCH_CHECK(dt < dt2, "loss_infoboost: dt must be smaller than dt2");
+  return batch_state_variance(states, t_hat - dt) - batch_state_variance(states, t_hat - dt2);
+}
+
+}  // namespace ig::ground

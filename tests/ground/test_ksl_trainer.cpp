@@ -1,0 +1,98 @@
+// KSL-Net training end to end on planted key states: InfoGround recovers
+// them better than the VLM-only argmax it starts from; runs are
+// deterministic for a seed; bad options are rejected.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "core/runtime.h"
+#include "ground/ksl_trainer.h"
+#include "test_ksl_planted.h"
+
+using namespace ig::ground;
+
+namespace {
+KslTrainOptions quick_options() {
+  KslTrainOptions o;
+  o.epochs = 60;  // a short run: 300 steps of 8 (paper: 200 epochs of 20)
+  o.batch = 8;
+  o.lr = 5e-3;
+  return o;
+}
+}  // namespace
+
+TEST(KslTrainer, RecoversPlantedKeysBetterThanVlmArgmax) {
+  ig::Progress::set_quiet(true);
+  ig::set_num_threads(1);
+  auto prob = planted::make(40, 3, 7);
+  auto data = build_trajectory_features(prob.raw, LengthMode::Interpolate);
+  auto full = train_ksl(data, quick_options());
+  const double mae_argmax = planted::mae(planted::argmax_fc(prob.raw), prob.truth);
+  const double mae_full = planted::mae(full.index, prob.truth);
+  std::printf("planted MAE (frames): vlm argmax %.2f, infoground %.2f (%.1f s)\n", mae_argmax, mae_full,
+              full.train_seconds);
+  for (const auto& row : full.probability)
+    for (double p : row) EXPECT_TRUE(p > 0 && p <= 1.0 + 1e-9);
+  EXPECT_LT(mae_full, 0.6 * mae_argmax);
+  EXPECT_LT(mae_full, 3.0);
+}
+
+TEST(KslTrainer, DeterministicForASeed) {
+  ig::Progress::set_quiet(true);
+  ig::set_num_threads(1);
+  auto prob = planted::make(20, 3, 11);
+  auto data = build_trajectory_features(prob.raw, LengthMode::Interpolate);
+  auto o = quick_options();
+  o.epochs = 5;
+  auto a = train_ksl(data, o);
+  auto b = train_ksl(data, o);
+  EXPECT_EQ(a.index, b.index);
+  EXPECT_EQ(a.probability, b.probability);
+  ASSERT_EQ(a.history.size(), 5u);
+  EXPECT_EQ(a.history.back().total, b.history.back().total);
+  o.seed = 1;
+  auto c = train_ksl(data, o);
+  EXPECT_NE(a.history.back().total, c.history.back().total);
+}
+
+TEST(KslTrainer, AlternatingSchedule) {
+  KslTrainOptions o;
+  o.epochs = 10;
+  o.alternate_fraction = 0.5;
+  bool ent, ord;
+  schedule_terms(o, 0, ent, ord);
+  EXPECT_TRUE(ent && !ord);
+  schedule_terms(o, 1, ent, ord);
+  EXPECT_TRUE(!ent && ord);
+  schedule_terms(o, 4, ent, ord);
+  EXPECT_TRUE(ent && !ord);
+  schedule_terms(o, 5, ent, ord);
+  EXPECT_TRUE(ent && ord);
+  schedule_terms(o, 9, ent, ord);
+  EXPECT_TRUE(ent && ord);
+}
+
+TEST(KslTrainer, RejectsBadOptions) {
+  auto expect_error = [](KslTrainOptions o, const char* flag) {
+    try {
+      validate(o);
+      ADD_FAILURE() << "no error for " << flag;
+    } catch (const ig::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(flag), std::string::npos) << e.what();
+    }
+  };
+  KslTrainOptions o;
+  o.dt2 = o.dt;
+  expect_error(o, "--dt2");
+  o = {};
+  o.margin = 5;
+  expect_error(o, "--margin");
+  o = {};
+  o.epochs = 0;
+  expect_error(o, "--epochs");
+  o = {};
+  o.kernel = 4;
+  expect_error(o, "--kernel");
+}

@@ -1,0 +1,71 @@
+// Gradients flow from every loss back to KSL-Net's logits, and match central
+// finite differences (double precision) through softmax -> soft index ->
+// interpolation.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "ground/loss_compat.h"
+#include "ground/loss_entropy.h"
+#include "ground/loss_infoboost.h"
+#include "ground/loss_order.h"
+#include "ground/soft_index.h"
+
+using namespace ig::ground;
+
+namespace {
+
+using LossFn = std::function<torch::Tensor(const torch::Tensor& log_p, const torch::Tensor& t_hat)>;
+
+// Max |analytic - numeric| relative to max |numeric| over all logits.
+double check_gradient(const LossFn& f, torch::Tensor logits) {
+  logits = logits.to(torch::kDouble).detach().requires_grad_(true);
+  auto eval = [&](const torch::Tensor& z) {
+    auto lp = torch::log_softmax(z, -1);
+    return f(lp, soft_index(lp.exp()));
+  };
+  eval(logits).backward();
+  auto g = logits.grad().clone();
+  auto num = torch::zeros_like(g);
+  const double h = 1e-6;
+  auto flat = logits.detach().clone().view(-1);
+  auto numf = num.view(-1);
+  for (int64_t j = 0; j < flat.numel(); ++j) {
+    auto zp = flat.clone(), zm = flat.clone();
+    zp[j] += h;
+    zm[j] -= h;
+    const double fp = eval(zp.view(logits.sizes())).item<double>();
+    const double fm = eval(zm.view(logits.sizes())).item<double>();
+    numf[j] = (fp - fm) / (2 * h);
+  }
+  EXPECT_GT(num.abs().max().item<double>(), 1e-6) << "loss has no gradient at this point";
+  return (g - num).abs().max().item<double>() / num.abs().max().item<double>();
+}
+
+}  // namespace
+
+class LossGradients : public ::testing::Test {
+ protected:
+  void SetUp() override { torch::manual_seed(3); }
+  torch::Tensor logits = torch::randn({3, 2, 7});
+};
+
+TEST_F(LossGradients, Compat) {
+  auto fc = torch::rand({3, 2, 7}, torch::kDouble) * 3;
+  EXPECT_LT(check_gradient([&](auto&, auto& t) { return loss_compat(fc, t); }, logits), 1e-5);
+}
+
+TEST_F(LossGradients, Infoboost) {
+  auto s = torch::randn({3, 7, 4}, torch::kDouble);
+  // Times at t̂ - dt must stay inside [0, T-1] for a non-zero gradient.
+  EXPECT_LT(check_gradient([&](auto&, auto& t) { return loss_infoboost(s, t, 0.5, 1.5); }, logits), 1e-5);
+}
+
+TEST_F(LossGradients, Entropy) {
+  EXPECT_LT(check_gradient([&](auto& lp, auto&) { return loss_entropy(lp); }, logits), 1e-5);
+}
+
+TEST_F(LossGradients, Order) {
+  // A large margin makes every hinge active.
+  EXPECT_LT(check_gradient([&](auto&, auto& t) { return loss_order(t, 4.0); }, logits), 1e-5);
+}

@@ -1,0 +1,71 @@
+// Every KSL-Net loss against hand-computed values on small tensors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ground/loss_compat.h"
+#include "ground/loss_entropy.h"
+#include "ground/loss_infoboost.h"
+#include "ground/loss_order.h"
+
+using namespace ig::ground;
+
+TEST(LossCompat, InterpolatedAndPerTrajectory) {
+  // traj 0 f^c = [1,2,3] read at 0.5 -> 1.5; traj 1 = [0,4,0] at 1 -> 4.
+  auto fc = torch::tensor({1.f, 2.f, 3.f, 0.f, 4.f, 0.f}).view({2, 1, 3});
+  auto t = torch::tensor({0.5f, 1.f}).view({2, 1});
+  EXPECT_NEAR(loss_compat(fc, t).item<float>(), -(1.5f + 4.f) / 2.f, 1e-6);
+}
+
+TEST(LossCompat, SumsOverConcepts) {
+  auto fc = torch::tensor({1.f, 2.f, 3.f, 6.f, 5.f, 4.f}).view({1, 2, 3});
+  auto t = torch::tensor({2.f, 0.5f}).view({1, 2});
+  EXPECT_NEAR(loss_compat(fc, t).item<float>(), -(3.f + 5.5f), 1e-6);
+}
+
+TEST(LossEntropy, NormalisedByLogTAndBatch) {
+  // uniform over 4 frames: H = log 4 -> 1; half/half on two frames: log 2 -> 0.5.
+  const float ninf = -std::numeric_limits<float>::infinity();
+  auto lp = torch::tensor({std::log(0.25f), std::log(0.25f), std::log(0.25f), std::log(0.25f),  //
+                           std::log(0.5f), std::log(0.5f), ninf, ninf})
+                .view({2, 1, 4});
+  auto v = loss_entropy(lp);
+  EXPECT_TRUE(std::isfinite(v.item<float>()));
+  EXPECT_NEAR(v.item<float>(), (1.f + 0.5f) / 2.f, 1e-6);
+}
+
+TEST(LossEntropy, IndicatorIsZero) {
+  auto lp = torch::log_softmax(torch::tensor({0.f, 100.f, 0.f}).view({1, 1, 3}), -1);
+  EXPECT_NEAR(loss_entropy(lp).item<float>(), 0.f, 1e-6);
+}
+
+TEST(LossOrder, HingeWithMargin) {
+  // row 0: (1,5,4), n=2: max(1-5+2,0)=0, max(5-4+2,0)=3; row 1: (3,3,10): 2, 0.
+  auto t = torch::tensor({1.f, 5.f, 4.f, 3.f, 3.f, 10.f}).view({2, 3});
+  EXPECT_NEAR(loss_order(t, 2.0).item<float>(), (3.f + 2.f) / 2.f, 1e-6);
+  EXPECT_NEAR(loss_order(torch::tensor({4.f}).view({1, 1}), 2.0).item<float>(), 0.f, 1e-6);
+}
+
+TEST(LossInfoboost, VarianceDifferenceAcrossBatch) {
+  // dim 0: traj 0 = 0,1,2,3; traj 1 = 4,4,4,4. dim 1: all zero.
+  auto s = torch::zeros({2, 4, 2});
+  for (int t = 0; t < 4; ++t) {
+    s[0][t][0] = static_cast<float>(t);
+    s[1][t][0] = 4.f;
+  }
+  auto t_hat = torch::tensor({3.f, 3.f}).view({2, 1});
+  // at t=2: {2,4} var 1; at t=1: {1,4} var 2.25; averaged over 2 dims.
+  EXPECT_NEAR(loss_infoboost(s, t_hat, 1.0, 2.0).item<float>(), (1.f - 2.25f) / 2.f, 1e-6);
+  // Interpolated: t_hat 2.5 -> times 1.5 ({1.5,4}: 1.5625) and 0.5 ({0.5,4}: 3.0625).
+  auto t2 = torch::tensor({2.5f, 2.5f}).view({2, 1});
+  EXPECT_NEAR(loss_infoboost(s, t2, 1.0, 2.0).item<float>(), (1.5625f - 3.0625f) / 2.f, 1e-6);
+}
+
+TEST(LossInfoboost, SumsOverConcepts) {
+  auto s = torch::zeros({2, 4, 1});
+  for (int t = 0; t < 4; ++t) s[0][t][0] = static_cast<float>(t);
+  // concept 0 at 3 (as above, dim-mean over 1 dim): var(2 vs 0)=1, var(1 vs 0)=.25
+  // concept 1 at 1: times 0 and -1 -> clamped 0: var 0 - var 0.
+  auto t_hat = torch::tensor({3.f, 1.f, 3.f, 1.f}).view({2, 2});
+  EXPECT_NEAR(loss_infoboost(s, t_hat, 1.0, 2.0).item<float>(), 1.f - 0.25f, 1e-6);
+}
