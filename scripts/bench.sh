@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Runs every benchmark program (bench/*.cpp -> BUILD/bench_*) and writes one
+# report, bench/results/latest.md, headed by date, machine and command.
+# Usage: scripts/bench.sh BUILD_DIR [bench_name ...]
+set -euo pipefail
+build=${1:-build}
+shift || true
+cd "$(dirname "$0")/.."
+mkdir -p bench/results
+names=("$@")
+if [ ${#names[@]} -eq 0 ]; then
+  for f in bench/*.cpp; do names+=("$(basename "$f" .cpp)"); done
+fi
+out=bench/results/latest.md
+tmp=$(mktemp bench/results/.latest.XXXXXX)
+trap 'rm -f "$tmp"' EXIT
+{
+  echo "# infoground benchmarks"
+  echo
+  echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC')"
+  echo "- machine: $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
+  echo "- commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  echo "- command: make bench (scripts/bench.sh $build ${names[*]})"
+  echo
+} > "$tmp"
+status=0
+for n in "${names[@]}"; do
+  exe="$build/$n"
+  if [ ! -x "$exe" ]; then echo "bench: $exe not built" >&2; status=1; continue; fi
+  echo "bench: running $n" >&2
+  start=$(date +%s)
+  { echo "## $n"; echo; } >> "$tmp"
+  if ! "$exe" >> "$tmp"; then echo "bench: $n failed" >&2; echo "(failed)" >> "$tmp"; status=1; fi
+  echo "" >> "$tmp"
+  echo "_${n}: $(( $(date +%s) - start )) s_" >> "$tmp"
+  echo "" >> "$tmp"
+done
+mv "$tmp" "$out"
+trap - EXIT
+echo "bench: wrote $out" >&2
+cat "$out"
+exit $status
