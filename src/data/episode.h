@@ -33,8 +33,10 @@ struct Episode {
   std::string style;  // expert style name (JSON episodes[i].style), "" if unknown
 
   // Rendered frames [T+1, H, W, 3] uint8 RGB, top row first; empty unless
-  // stored and requested.
+  // stored and requested. `camera` names the camera they were rendered from
+  // (stored as traj_<id>/frames/<camera>).
   Array<uint8_t> frames;
+  std::string camera = "base_camera";
 
   int64_t length() const { return actions.shape.empty() ? 0 : actions.shape[0]; }
 };
