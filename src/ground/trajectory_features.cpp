@@ -7,64 +7,6 @@
 
 namespace ig::ground {
 
-LengthMode parse_length_mode(const std::string& s) {
-  if (s == "interpolate") return LengthMode::Interpolate;
-  if (s == "truncate") return LengthMode::Truncate;
-  if (s == "pad") return LengthMode::Pad;
-  fail("--length", "expected interpolate, truncate or pad, got '" + s + "'");
-}
-
-std::string to_string(LengthMode m) {
-  switch (m) {
-    case LengthMode::Interpolate: return "interpolate";
-    case LengthMode::Truncate: return "truncate";
-    case LengthMode::Pad: return "pad";
-  }
-  return "?";
-}
-
-int64_t normalised_length(const std::vector<int64_t>& lengths, LengthMode m) {
-  if (lengths.empty()) return 0;
-  return m == LengthMode::Pad ? *std::max_element(lengths.begin(), lengths.end())
-                              : *std::min_element(lengths.begin(), lengths.end());
-}
-
-// numpy 'reflect' index for position j >= 0 of a length-L sequence.
-static int64_t reflect_index(int64_t j, int64_t L) {
-  if (L == 1) return 0;
-  const int64_t period = 2 * (L - 1);
-  const int64_t r = j % period;
-  return r < L ? r : period - r;
-}
-
-double source_position(int64_t j, int64_t T, int64_t L, LengthMode m) {
-  switch (m) {
-    case LengthMode::Interpolate:
-      return T > 1 ? static_cast<double>(j) * static_cast<double>(L - 1) / static_cast<double>(T - 1) : 0.0;
-    case LengthMode::Truncate: return static_cast<double>(std::min(j, L - 1));
-    case LengthMode::Pad: return static_cast<double>(reflect_index(j, L));
-  }
-  return 0.0;
-}
-
-std::vector<float> resample_rows(const float* x, int64_t L, int64_t D, int64_t T, LengthMode m) {
-  std::vector<float> out(static_cast<size_t>(T * D));
-  for (int64_t j = 0; j < T; ++j) {
-    const double pos = source_position(j, T, L, m);
-    const int64_t lo = std::min<int64_t>(static_cast<int64_t>(std::floor(pos)), L - 1);
-    const int64_t hi = std::min<int64_t>(lo + 1, L - 1);
-    const double w = pos - static_cast<double>(lo);
-    for (int64_t d = 0; d < D; ++d)
-      out[j * D + d] = static_cast<float>((1.0 - w) * x[lo * D + d] + w * x[hi * D + d]);
-  }
-  return out;
-}
-
-int64_t index_to_own_length(int64_t j, int64_t T, int64_t L, LengthMode m) {
-  const double pos = source_position(j, T, L, m);
-  return std::clamp<int64_t>(static_cast<int64_t>(std::lround(pos)), 0, L - 1);
-}
-
 namespace {
 
 // Per-dimension mean and std over every frame of every trajectory; constant
@@ -88,18 +30,17 @@ void column_stats(const std::vector<Array<float>>& xs, int64_t D, std::vector<do
 }
 
 // Standardise then resample every trajectory: [N, T, D].
-torch::Tensor standardised_resampled(const std::vector<Array<float>>& xs, int64_t D, int64_t T, LengthMode m) {
+torch::Tensor standardised_resampled(const std::vector<Array<float>>& xs, int64_t D, int64_t T, LengthStrategy m) {
   std::vector<double> mean, sd;
   column_stats(xs, D, mean, sd);
   auto out = torch::empty({static_cast<int64_t>(xs.size()), T, D});
   float* o = out.data_ptr<float>();
   for (size_t i = 0; i < xs.size(); ++i) {
-    const int64_t L = xs[i].dim(0);
-    std::vector<float> z(xs[i].data.size());
-    for (int64_t r = 0; r < L; ++r)
-      for (int64_t d = 0; d < D; ++d) z[r * D + d] = static_cast<float>((xs[i].at(r, d) - mean[d]) / sd[d]);
-    auto rs = resample_rows(z.data(), L, D, T, m);
-    std::copy(rs.begin(), rs.end(), o + i * T * D);
+    Array<float> z = xs[i];
+    for (int64_t r = 0; r < z.dim(0); ++r)
+      for (int64_t d = 0; d < D; ++d) z.at(r, d) = static_cast<float>((z.at(r, d) - mean[d]) / sd[d]);
+    auto rs = normalize_length(z, T, m);
+    std::copy(rs.data.begin(), rs.data.end(), o + i * T * D);
   }
   return out;
 }
@@ -111,7 +52,7 @@ void check_finite(const Array<float>& a, const std::string& where, const std::st
 
 }  // namespace
 
-TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, LengthMode mode,
+TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, LengthStrategy mode,
                                              const std::string& where) {
   const int64_t N = static_cast<int64_t>(raw.obs.size());
   if (N == 0) fail(where, "obs", "no trajectories");
@@ -151,7 +92,7 @@ TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, Leng
     }
     tf.lengths.push_back(L);
   }
-  const int64_t T = normalised_length(tf.lengths, mode);
+  const int64_t T = target_length(mode, tf.lengths);
   tf.T = T;
 
   tf.states = standardised_resampled(raw.obs, S, T, mode);
@@ -163,11 +104,11 @@ TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, Leng
   float* f = tf.fc.data_ptr<float>();
   for (int64_t i = 0; i < N; ++i) {
     const int64_t L = tf.lengths[i];
-    // fc[i] is [K, L]: resample its transpose (L rows of K) then store per row.
-    std::vector<float> tr(static_cast<size_t>(L * K));
+    // fc[i] is [K, L]: resample its transpose (L rows of K).
+    Array<float> tr({L, K});
     for (int64_t k = 0; k < K; ++k)
-      for (int64_t t = 0; t < L; ++t) tr[t * K + k] = raw.fc[i].at(k, t);
-    auto rs = resample_rows(tr.data(), L, K, T, mode);
+      for (int64_t t = 0; t < L; ++t) tr.at(t, k) = raw.fc[i].at(k, t);
+    const auto rs = normalize_length(tr, T, mode).data;
     for (int64_t k = 0; k < K; ++k) {
       double sum = 0;
       for (int64_t t = 0; t < T; ++t) sum += rs[t * K + k];

@@ -5,11 +5,9 @@
 // provides them) resampled to one common length T; the concept embeddings.
 // Indices found at length T are mapped back to each trajectory's own length.
 //
-// Length normalisation (A.4):
-//   interpolate  linear interpolation to the shortest length (default);
-//   truncate     keep the first T_min frames;
-//   pad          reflect-pad to the longest length (numpy 'reflect': the
-//                edge frame is not repeated; long pads bounce back and forth).
+// Length normalisation (A.4) is data/length_normalize.h's: interpolate to
+// the shortest length (default), truncate to the shortest, or reflect-pad
+// to the longest.
 #include <torch/torch.h>
 
 #include <cstdint>
@@ -17,23 +15,9 @@
 #include <vector>
 
 #include "data/array.h"
+#include "data/length_normalize.h"
 
 namespace ig::ground {
-
-enum class LengthMode { Interpolate, Truncate, Pad };
-LengthMode parse_length_mode(const std::string& s);  // throws ig::Error naming --length
-std::string to_string(LengthMode m);
-
-// The common length for trajectories of these lengths (frames).
-int64_t normalised_length(const std::vector<int64_t>& lengths, LengthMode m);
-// Which own frame (possibly fractional, for interpolate) normalised frame j
-// of T reads, for a trajectory of L frames.
-double source_position(int64_t j, int64_t T, int64_t L, LengthMode m);
-// x: L rows of D floats -> T rows resampled per `m`.
-std::vector<float> resample_rows(const float* x, int64_t L, int64_t D, int64_t T, LengthMode m);
-// An index found at normalised length T mapped back to a trajectory of L
-// frames: round(source_position), clamped to [0, L-1].
-int64_t index_to_own_length(int64_t j, int64_t T, int64_t L, LengthMode m);
 
 // Per trajectory, at its own length L_i = T_i + 1 frames.
 struct RawGroundingInputs {
@@ -50,7 +34,7 @@ struct TrajectoryFeatures {
   torch::Tensor concepts;  // [K, P]
   std::vector<int64_t> lengths;  // L_i
   int64_t T = 0;
-  LengthMode mode = LengthMode::Interpolate;
+  LengthStrategy mode = LengthStrategy::Interpolate;
   bool one_hot_concepts = false;
   int64_t N() const { return static_cast<int64_t>(lengths.size()); }
   int64_t K() const { return concepts.size(0); }
@@ -58,7 +42,7 @@ struct TrajectoryFeatures {
 
 // Validates shapes and finiteness (ig::Error naming `where` and the
 // trajectory) and builds the tensors.
-TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, LengthMode mode,
+TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, LengthStrategy mode,
                                              const std::string& where = "inputs");
 
 }  // namespace ig::ground

@@ -27,7 +27,7 @@ TEST(KslTrainer, RecoversPlantedKeysBetterThanVlmArgmax) {
   ig::Progress::set_quiet(true);
   ig::set_num_threads(1);
   auto prob = planted::make(40, 3, 7);
-  auto data = build_trajectory_features(prob.raw, LengthMode::Interpolate);
+  auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
   auto full = train_ksl(data, quick_options());
   const double mae_argmax = planted::mae(planted::argmax_fc(prob.raw), prob.truth);
   const double mae_full = planted::mae(full.index, prob.truth);
@@ -43,7 +43,7 @@ TEST(KslTrainer, DeterministicForASeed) {
   ig::Progress::set_quiet(true);
   ig::set_num_threads(1);
   auto prob = planted::make(20, 3, 11);
-  auto data = build_trajectory_features(prob.raw, LengthMode::Interpolate);
+  auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
   auto o = quick_options();
   o.epochs = 5;
   auto a = train_ksl(data, o);
