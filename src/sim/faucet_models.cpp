@@ -209,9 +209,9 @@ std::string faucet_mjcf(const FaucetModel& m, std::array<double, 3> pos, double 
   // Base pipe and a spout pointing away from the robot (+x), below any
   // top-mounted handle's sweep.
   x << "  <geom name=\"faucet_base\" type=\"cylinder\" pos=\"0 0 " << m.base_height / 2 << "\" size=\""
-    << m.base_radius << " " << m.base_height / 2 << "\" rgba=\"" << metal << "\"/>\n";
+    << m.base_radius << " " << m.base_height / 2 << "\" contype=\"0\" conaffinity=\"1\" rgba=\"" << metal << "\"/>\n";
   x << "  <geom name=\"faucet_base_spout\" type=\"box\" pos=\"" << m.base_radius + m.spout_length / 2 << " 0 "
-    << 0.7 * m.base_height << "\" size=\"" << m.spout_length / 2 << " 0.012 0.01\" rgba=\"" << metal << "\"/>\n";
+    << 0.7 * m.base_height << "\" size=\"" << m.spout_length / 2 << " 0.012 0.01\" contype=\"0\" conaffinity=\"1\" rgba=\"" << metal << "\"/>\n";
 
   // Handle frame: z = axis, x = reference direction turned by start_azimuth.
   const V3 a = normalized(m.axis);
@@ -230,7 +230,7 @@ std::string faucet_mjcf(const FaucetModel& m, std::array<double, 3> pos, double 
   const double hh = m.hub_half_height;
   auto geom = [&](const std::string& name, const std::string& type, const V3& p, const V3& size, double angle) {
     x << "    <geom name=\"" << name << "\" type=\"" << type << "\" pos=\"" << fmt(p) << "\" size=\"" << fmt(size)
-      << "\" quat=\"" << std::cos(angle / 2) << " 0 0 " << std::sin(angle / 2) << "\" density=\"400\" friction=\"1 0.005 0.0001\" rgba=\"" << handle_rgba
+      << "\" quat=\"" << std::cos(angle / 2) << " 0 0 " << std::sin(angle / 2) << "\" density=\"400\" contype=\"2\" conaffinity=\"1\" friction=\"1 0.005 0.0001\" rgba=\"" << handle_rgba
       << "\"/>\n";
   };
   geom("handle_hub", "cylinder", {0, 0, hh}, {m.hub_radius, hh, 0}, 0);
@@ -272,7 +272,5 @@ std::string faucet_mjcf(const FaucetModel& m, std::array<double, 3> pos, double 
   x << "  </body>\n</body>\n";
   return x.str();
 }
-
-std::string faucet_contact_mjcf() { return "<exclude body1=\"faucet\" body2=\"faucet_handle\"/>\n"; }
 
 }  // namespace ig::sim

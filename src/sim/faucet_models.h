@@ -59,9 +59,10 @@ const std::string& faucet_model_for_seed(uint64_t seed);
 // with base geoms "faucet_base*", child body "faucet_handle" with hinge
 // "faucet_joint" (range [q_min, q_max], ref so that qpos = q), handle geoms
 // "handle*", site "handle_grip" at the grip point.
-std::string faucet_mjcf(const FaucetModel& m, std::array<double, 3> pos, double yaw);
-// The matching <contact> entry: the base is welded to the world, so MuJoCo's
-// parent filter does not apply and the hub would rub on the base top.
-std::string faucet_contact_mjcf();
+std::string faucet_mjcf(const FaucetModel& m, std::array<double, 3> pos, double yaw);// Collision bits: the base is welded to the world, so MuJoCo's parent filter
+// does not keep the hub from rubbing on it; base geoms are contype 0 /
+// conaffinity 1 and handle geoms contype 2 / conaffinity 1, so base and
+// handle never collide while both collide with the table, objects and the
+// robot (contype 1).
 
 }  // namespace ig::sim

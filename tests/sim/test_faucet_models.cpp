@@ -33,8 +33,7 @@ mjModel* load_xml(const std::string& xml) {
 std::string scene(const FaucetModel& f, double yaw = 0.2) {
   return std::string("<mujoco><compiler angle=\"radian\"/><option timestep=\"0.002\"/><worldbody>"
                      "<geom name=\"floor\" type=\"plane\" size=\"1 1 0.1\"/>") +
-         faucet_mjcf(f, {0.02, -0.03, 0}, yaw) + "</worldbody><contact>" + faucet_contact_mjcf() +
-         "</contact></mujoco>";
+         faucet_mjcf(f, {0.02, -0.03, 0}, yaw) + "</worldbody></mujoco>";
 }
 
 struct Sim {
