@@ -169,9 +169,13 @@ std::string fmt(const V3& v) {
 }  // namespace
 
 std::array<double, 3> FaucetModel::grip_local() const {
-  // Arms and rims sit at mid-hub height along the axis.
+  // Arms and rims sit at mid-hub height along the axis; a wheel's grip is
+  // 60% up its pin.
+  if (family == "wheel") return {arm_length, 0, hub_half_height + arm_half_thickness + 0.6 * kPinLength};
   return {grip_fraction * arm_length, 0, hub_half_height};
 }
+
+double FaucetModel::push_half_width() const { return family == "wheel" ? kPinRadius : arm_half_width; }
 
 const std::vector<FaucetModel>& faucet_models() {
   static const std::vector<FaucetModel> models = build_models();
@@ -264,6 +268,8 @@ std::string faucet_mjcf(const FaucetModel& m, std::array<double, 3> pos, double 
       geom("handle_rim" + std::to_string(k), "box", p,
            {m.arm_half_width, m.arm_length * std::tan(kPi / segs) + 0.001, m.arm_half_thickness}, ang);
     }
+    geom("handle_pin", "cylinder", {m.arm_length, 0, hh + m.arm_half_thickness + 0.5 * FaucetModel::kPinLength},
+         {FaucetModel::kPinRadius, 0.5 * FaucetModel::kPinLength, 0}, 0);
   } else {
     fail("faucet_models", "family", "no geometry for family '" + m.family + "'");
   }

@@ -40,9 +40,16 @@ struct FaucetModel {
   int arms = 1;               // cross/star: number of arms; wheel: spokes
   double grip_fraction = 0.8; // grip point at grip_fraction * arm_length on the reference arm
 
-  // Derived: grip point in the handle frame (where an expert pushes, the
-  // point whose world position the observation reports).
+  // Wheels carry a crank pin on the rim at spoke 0, standing out of the
+  // wheel's plane along the axis, so a finger can push it from outside.
+  static constexpr double kPinRadius = 0.006, kPinLength = 0.04;
+
+  // Derived: the grip point in the handle frame, where an expert pushes (on
+  // the reference arm, or on the wheel's pin).
   std::array<double, 3> grip_local() const;
+  // Half-size of the handle at the grip point across the push direction
+  // (the tangent of the grip point's circle).
+  double push_half_width() const;
 };
 
 // All models, training first then zero-shot, in their fixed order.

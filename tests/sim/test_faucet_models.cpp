@@ -116,7 +116,7 @@ TEST(FaucetModels, EveryModelStartsAtItsLowerLimitWithTheGripOnItsArm) {
     mju_copy3(a, s.d->xaxis + 3 * s.joint);
     const double along = mju_dot3(r, a);
     const double radial = std::sqrt(mju_dot3(r, r) - along * along);
-    EXPECT_NEAR(radial, f.grip_fraction * f.arm_length, 1e-9);
+    EXPECT_NEAR(radial, f.family == "wheel" ? f.arm_length : f.grip_fraction * f.arm_length, 1e-9);
     // The world axis is the model's axis turned by the faucet's yaw (0.2).
     const double c = std::cos(0.2), sn = std::sin(0.2);
     const double ax = c * f.axis[0] - sn * f.axis[1], ay = sn * f.axis[0] + c * f.axis[1];

@@ -1,0 +1,50 @@
+#pragma once
+// PegInsertionSide-v0 (ManiSkill2): pick up a box peg lying on the table and
+// insert it sideways into the square hole of a box (3 mm clearance) until
+// its head is half-way in. Geometry in sim/peg_geometry.h; randomisation,
+// flags and the 50-D observation in docs/tasks-peg-faucet.md.
+//
+// The peg and hole sizes are drawn per episode, so reset() recompiles the
+// scene (MujocoEnv::rebuild). Replay: reset(seed, reset_kwargs) first, then
+// set_state; the box pose lives in the model, not in env_states.
+#include <array>
+
+#include "sim/mujoco_env.h"
+#include "sim/peg_geometry.h"
+
+namespace ig::sim {
+
+class PegInsertionSide : public MujocoEnv {
+ public:
+  static constexpr double kGraspMaxAngle = 20.0;   // ManiSkill2 check_grasp for the peg
+  static constexpr double kPreInsertDist = 0.01;   // head and centre within 1 cm of the hole axis
+  static constexpr double kSuccessDepth = -0.015;  // head x in the hole frame (origin mid-depth)
+
+  PegInsertionSide();
+  std::string task() const override { return "PegInsertionSide"; }
+  int obs_dim() const override { return 50; }
+  // reset_kwargs: peg_half_length, peg_radius, hole_clearance override the
+  // seeded draw (the draw still happens, so the rest of the scene is the
+  // seed's); impossible sizes -> ig::Error.
+  void reset(uint64_t seed, const nlohmann::json& reset_kwargs = nlohmann::json::object()) override;
+  std::vector<float> observation() const override;
+  // is_grasped, pre_inserted, success.
+  std::map<std::string, bool> evaluate() const override;
+
+  const PegSize& size() const { return size_; }
+  int peg_body() const { return peg_; }
+  std::array<double, 7> peg_pose() const { return body_pose(peg_); }
+  std::array<double, 3> peg_head_pos() const;
+  // World pose of the hole frame: x along the hole (into the box), origin
+  // on the hole axis at the box's mid-depth.
+  std::array<double, 7> hole_pose() const;
+  // p expressed in the hole frame.
+  std::array<double, 3> in_hole_frame(const std::array<double, 3>& p) const;
+
+ private:
+  PegSize size_;
+  int peg_ = -1, peg_head_site_ = -1, hole_site_ = -1;
+  void find_ids();
+};
+
+}  // namespace ig::sim
