@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "sim/expert_peg.h"
 #include "sim/pick_cube_expert.h"
 #include "sim/stack_cube_expert.h"
 
@@ -15,6 +16,7 @@ namespace {
 std::unique_ptr<ExpertPolicy> make_expert(Env& env, const ExpertStyle& style, uint64_t seed) {
   if (auto* p = dynamic_cast<PickCube*>(&env)) return std::make_unique<PickCubeExpert>(*p, style, seed);
   if (auto* s = dynamic_cast<StackCube*>(&env)) return std::make_unique<StackCubeExpert>(*s, style, seed);
+  if (auto* p = dynamic_cast<PegInsertionSide*>(&env)) return std::make_unique<PegInsertionExpert>(*p, style, seed);
   fail("task", "no scripted expert for task '" + env.task() + "'");
 }
 
@@ -42,6 +44,7 @@ std::vector<std::string> expert_styles(const std::string& task) {
 std::vector<std::string> expert_phases(const std::string& task) {
   if (task == "PickCube") return PickCubeExpert::names();
   if (task == "StackCube") return StackCubeExpert::names();
+  if (task == "PegInsertionSide") return PegInsertionExpert::names();
   make_env(task);  // unknown task: ig::Error listing the known ones
   fail("task", "no scripted expert for task '" + task + "'");
 }

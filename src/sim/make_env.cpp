@@ -1,16 +1,18 @@
 // The task registry behind make_env (sim/env.h).
 #include "core/error.h"
 #include "sim/env.h"
+#include "sim/peg_insertion.h"
 #include "sim/pick_cube.h"
 #include "sim/stack_cube.h"
 
 namespace ig::sim {
 
-std::vector<std::string> task_names() { return {"PickCube", "StackCube"}; }
+std::vector<std::string> task_names() { return {"PickCube", "StackCube", "PegInsertionSide"}; }
 
 std::unique_ptr<Env> make_env(const std::string& task) {
   if (task == "PickCube") return std::make_unique<PickCube>();
   if (task == "StackCube") return std::make_unique<StackCube>();
+  if (task == "PegInsertionSide") return std::make_unique<PegInsertionSide>();
   std::string known;
   for (const auto& t : task_names()) known += (known.empty() ? "" : ", ") + t;
   fail("task", "unknown task '" + task + "' (known: " + known + ")");

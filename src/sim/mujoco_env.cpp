@@ -101,6 +101,14 @@ void MujocoEnv::finish_reset() {
   forward();
 }
 
+void MujocoEnv::rebuild(const std::string& task_bodies_xml) {
+  ModelPtr model = load_model_from_xml(scene_xml(task(), task_bodies_xml), task());
+  if (renderer_) renderer_->forget_model();  // its render context was made for the old model
+  data_.reset(mj_makeData(model.get()));
+  model_ = std::move(model);
+  robot_ = std::make_unique<PandaRobot>(model_.get());
+}
+
 void MujocoEnv::check_reset_kwargs(const nlohmann::json& kw, const std::vector<std::string>& allowed) const {
   if (!kw.is_object()) fail("reset_kwargs", "", "must be a JSON object");
   for (auto it = kw.begin(); it != kw.end(); ++it) {

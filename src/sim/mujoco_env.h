@@ -45,6 +45,9 @@ class MujocoEnv : public Env {
   void begin_reset(std::mt19937_64& rng);
   void finish_reset();
   // Check reset_kwargs: only "seed" and the keys in `allowed` are accepted.
+  // Tasks whose geometry is drawn per episode (peg sizes, faucet models)
+  // recompile their scene here at reset; the renderer follows the new model.
+  void rebuild(const std::string& task_bodies_xml);
   void check_reset_kwargs(const nlohmann::json& kw, const std::vector<std::string>& allowed) const;
 
   // Free-joint objects: set a body's pose (xyz, yaw about z) at rest.

@@ -63,6 +63,8 @@ void OffscreenRenderer::ensure_context(mjModel* m, int width, int height) {
   gl_->made = true;
 }
 
+void OffscreenRenderer::forget_model() { gl_->model = nullptr; }
+
 Array<uint8_t> OffscreenRenderer::render(mjModel* m, mjData* d, const std::string& camera, int width, int height) {
   if (width <= 0 || height <= 0 || width > 4096 || height > 4096)
     fail("render", "resolution", "width and height must be in 1..4096, got " + std::to_string(width) + "x" +

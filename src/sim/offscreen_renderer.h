@@ -22,6 +22,9 @@ class OffscreenRenderer {
   // Frame [height, width, 3], top row first, from the named camera. The
   // model's offscreen size is raised if needed (visual-only fields).
   Array<uint8_t> render(mjModel* m, mjData* d, const std::string& camera, int width, int height);
+  // The next frame remakes the MuJoCo render context even if a new model
+  // reuses the old one's address (scenes recompiled per episode).
+  void forget_model();
 
  private:
   void ensure_context(mjModel* m, int width, int height);
