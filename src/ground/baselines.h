@@ -39,6 +39,10 @@ struct GroundingInput {
 GroundingInput load_grounding_input(const std::string& demos_path, const std::string& concepts_path,
                                     const std::string& scores_path);
 
+// The scores of `in`, or an ig::Error naming --scores if the method needs
+// them and there are none.
+const Scores& require_scores(const GroundingInput& in, const std::string& method);
+
 // A Keys with provenance, concept names, episode ids and lengths filled in
 // and K zero keys per trajectory: what every method starts from.
 Keys empty_keys(const GroundingInput& in, const std::string& method, const nlohmann::json& parameters);
@@ -46,11 +50,11 @@ Keys empty_keys(const GroundingInput& in, const std::string& method, const nlohm
 struct BaselineOptions {
   double logit_scale = -1;        // tau for f^c; < 0: the scores file's own
   // awe
-  double awe_error = 0.05;        // max reconstruction error (standardised-obs units, per-dim RMS)
-  std::string awe_space = "obs";  // "obs" (standardised obs) or "ee" (end-effector xyz, m)
+  std::string awe_space = "ee";   // "ee": end-effector (tcp) xyz, obs[25..27], metres; "obs": standardised obs
+  double awe_error = 0.01;        // max per-frame Euclidean reconstruction error, in the space's units
   // uvd
   int uvd_smooth = 3;             // moving-average window (frames) on the distance curve
-  double uvd_min_drop = 0.05;     // a subgoal needs this relative rise in distance behind it
+  double uvd_min_rise = 0.05;     // a local max is a subgoal only if the distance rose this share of its largest value
 };
 
 std::vector<std::string> baseline_names();
@@ -71,9 +75,12 @@ Keys baseline_manual_rules(const GroundingInput& in, const BaselineOptions& opt)
 // Helpers with their own tests.
 // AWE: indices of the fewest waypoints (always including 0 and T) such that
 // linear interpolation between consecutive waypoints reconstructs every
-// point of `x` [T+1, D] within `max_error` (max over frames of the per-frame
-// RMS over dims), with `forced` indices kept. Exact DP, O(T^2 * D * T).
+// point of `x` [T+1, D] within `max_error` (Euclidean distance per frame),
+// with `forced` indices kept. Exact DP over segments, O(T^3 D) worst case.
 std::vector<int64_t> awe_waypoints(const Array<float>& x, double max_error, const std::vector<int64_t>& forced);
+// UVD: subgoal frames (ascending, excluding 0, ending at T) of one
+// trajectory's features x[0..T] (see baseline_uvd.cpp).
+std::vector<int64_t> uvd_subgoals(const std::vector<std::vector<double>>& x, int window, double min_rise);
 // Assigns K concepts to ordered candidate indices (documented in format-keys.md).
 std::vector<int64_t> assign_in_order(const std::vector<int64_t>& candidates, int K, int64_t T);
 

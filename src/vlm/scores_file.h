@@ -50,8 +50,9 @@ void validate_scores(const Scores& s, const std::string& where);
 
 // Checks against the demos and the spec: N == number of episodes, K and M
 // equal the spec's, lengths[i] == T_i + 1, and K <= T_i + 1 for every
-// trajectory (K key states cannot fit in fewer frames). Errors name the
-// file and the dimension.
+// trajectory (K key states cannot fit in fewer frames). demo_lengths[i] =
+// T_i, the number of actions of episode i. Errors name the file and the
+// dimension.
 void validate_scores_against(const Scores& s, const std::string& where, const std::vector<int64_t>& demo_lengths,
                              int K, int M);
 // Same, reading episode lengths from `demos`.
