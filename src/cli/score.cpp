@@ -1,0 +1,87 @@
+// `infoground score`: VLM compatibility scores f[i,k,m,t] for every
+// trajectory, concept and paraphrase, written as scores.h5
+// (docs/format-scores.md). Providers:
+//   --vlm synthetic --preset low|medium|high --seed S   noise model from ground truth (docs/synthetic-vlm.md)
+//   --vlm precomputed --from FILE                       import scores/embeddings computed elsewhere
+// (--vlm clip --weights PATH: added by the CLIP stage, see make_provider.)
+#include <memory>
+
+#include "cli/command.h"
+#include "concepts/concept_spec.h"
+#include "core/error.h"
+#include "data/demo_file.h"
+#include "vlm/provider.h"
+#include "vlm/scores_file.h"
+#include "vlm/synthetic_vlm.h"
+
+namespace {
+
+struct ScoreArgs {
+  std::string vlm = "synthetic", preset = "medium", from, demos, concepts, out;
+  uint64_t seed = 0;
+  double logit_scale = -1;
+};
+
+// Imports an outside file through the common provider interface.
+class PrecomputedProvider : public ig::CompatibilityProvider {
+ public:
+  explicit PrecomputedProvider(std::string from) : from_(std::move(from)) {}
+  std::string name() const override { return "precomputed"; }
+  ig::Scores compute(const ig::DemoReader& demos, const ig::ConceptSpec& spec) override {
+    return ig::import_precomputed_scores(from_, demos, spec);
+  }
+
+ private:
+  std::string from_;
+};
+
+std::unique_ptr<ig::CompatibilityProvider> make_provider(const ScoreArgs& a) {
+  if (a.vlm == "synthetic") return std::make_unique<ig::SyntheticVlm>(ig::synthetic_preset(a.preset), a.seed);
+  if (a.vlm == "precomputed") {
+    if (a.from.empty()) ig::fail("--from", "--vlm precomputed needs --from FILE (an HDF5 file of scores or embeddings)");
+    return std::make_unique<PrecomputedProvider>(a.from);
+  }
+  // Further providers (the CLIP stage's `--vlm clip --weights PATH`) are
+  // constructed here.
+  ig::fail("--vlm", "unknown provider '" + a.vlm + "' (expected synthetic or precomputed)");
+}
+
+void run(const ScoreArgs& a) {
+  const ig::ConceptSpec spec = ig::read_concept_spec(a.concepts);
+  const ig::DemoReader demos(a.demos);
+  if (demos.size() == 0) ig::fail(a.demos, "episodes", "the demo file has no episodes");
+  if (a.vlm == "synthetic")
+    for (int k = 0; k < spec.K(); ++k)
+      if (spec.concepts[k].event.empty())
+        ig::fail(a.concepts, "concepts[" + std::to_string(k) + "].event",
+                 "the synthetic VLM is built from ground-truth events; this concept has none");
+  auto provider = make_provider(a);
+  ig::Scores s = provider->compute(demos, spec);
+  s.demos = a.demos;
+  s.concepts = a.concepts;
+  if (a.logit_scale > 0) s.logit_scale = a.logit_scale;
+  ig::validate_scores_against(s, a.out, demos, spec);
+  ig::write_scores(a.out, s);
+  std::printf("wrote %s: %s scores [N=%lld, K=%lld, M=%lld, Tmax=%lld]%s, logit scale %g\n", a.out.c_str(),
+              s.vlm.c_str(), static_cast<long long>(s.N()), static_cast<long long>(s.K()),
+              static_cast<long long>(s.M()), static_cast<long long>(s.Tmax()),
+              s.has_embeddings() ? " with embeddings" : "", s.logit_scale);
+}
+
+void setup(CLI::App& app) {
+  auto a = std::make_shared<ScoreArgs>();
+  auto* sub = app.add_subcommand("score", "Compute VLM compatibility scores of demos with a concept spec");
+  sub->add_option("--vlm", a->vlm, "provider: synthetic or precomputed")->capture_default_str();
+  sub->add_option("--preset", a->preset, "synthetic: noise preset low, medium or high")->capture_default_str();
+  sub->add_option("--seed", a->seed, "synthetic: seed")->capture_default_str();
+  sub->add_option("--from", a->from, "precomputed: HDF5 with scores [N,K,M,T] or image/text embeddings");
+  sub->add_option("--logit-scale", a->logit_scale, "override the logit scale tau stored with the scores");
+  sub->add_option("--demos", a->demos, "demonstrations (.h5)")->required();
+  sub->add_option("--concepts", a->concepts, "concept spec (.json)")->required();
+  sub->add_option("--out", a->out, "scores file to write (.h5)")->required();
+  sub->callback([a] { run(*a); });
+}
+
+}  // namespace
+
+IG_REGISTER_COMMAND(setup);
