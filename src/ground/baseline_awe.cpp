@@ -108,7 +108,8 @@ Keys baseline_awe(const GroundingInput& in, const BaselineOptions& opt) {
         for (int64_t d = 0; d < D; ++d) x.at(t, d) = static_cast<float>((ep.obs.at(t, d) - mean[d]) * inv[d]);
     }
     const auto w = awe_waypoints(x, opt.awe_error, gripper_changes(ep));
-    const std::vector<int64_t> cand(w.begin() + 1, w.end());  // drop the start
+    // 0 and T are waypoints by construction, not findings: drop them.
+    const std::vector<int64_t> cand(w.begin() + 1, w.end() - (w.size() > 1 ? 1 : 0));
     const auto idx = assign_in_order(cand, in.K(), ep.length());
     for (int k = 0; k < in.K(); ++k) keys.trajectories[i].keys[k] = {idx[k], 1.0};
   }

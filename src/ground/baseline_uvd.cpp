@@ -100,7 +100,8 @@ Keys baseline_uvd(const GroundingInput& in, const BaselineOptions& opt) {
         for (int64_t d = 0; d < D; ++d) x[t][d] = (ep.obs.at(t, d) - mean[d]) * inv[d];
       }
     }
-    const auto g = uvd_subgoals(x, opt.uvd_smooth, opt.uvd_min_rise);
+    auto g = uvd_subgoals(x, opt.uvd_smooth, opt.uvd_min_rise);
+    g.pop_back();  // the final goal T is a subgoal by construction, not a finding
     const auto idx = assign_in_order(g, in.K(), ep.length());
     for (int k = 0; k < in.K(); ++k) keys.trajectories[i].keys[k] = {idx[k], 1.0};
   }

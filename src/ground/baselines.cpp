@@ -64,14 +64,13 @@ Keys empty_keys(const GroundingInput& in, const std::string& method, const nlohm
 std::vector<int64_t> assign_in_order(const std::vector<int64_t>& candidates, int K, int64_t T) {
   // Concept j (0-based) takes the candidate of rank ceil((j+1) n / K) - 1:
   // with n >= K an even spread over the candidates ending at the last one;
-  // with n < K the candidates repeat, still in order. No candidate: T.
-  std::vector<int64_t> out(K, T);
-  const int64_t n = static_cast<int64_t>(candidates.size());
-  if (n == 0) return out;
-  for (int j = 0; j < K; ++j) {
-    const int64_t r = ((j + 1) * n + K - 1) / K - 1;
-    out[j] = candidates[r];
-  }
+  // with fewer, T is appended (the goal is always a key state candidate)
+  // and the candidates repeat, still in order.
+  std::vector<int64_t> c = candidates;
+  if (static_cast<int>(c.size()) < K && (c.empty() || c.back() != T)) c.push_back(T);
+  const int64_t n = static_cast<int64_t>(c.size());
+  std::vector<int64_t> out(K);
+  for (int j = 0; j < K; ++j) out[j] = c[((j + 1) * n + K - 1) / K - 1];
   return out;
 }
 

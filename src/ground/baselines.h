@@ -81,7 +81,10 @@ std::vector<int64_t> awe_waypoints(const Array<float>& x, double max_error, cons
 // UVD: subgoal frames (ascending, excluding 0, ending at T) of one
 // trajectory's features x[0..T] (see baseline_uvd.cpp).
 std::vector<int64_t> uvd_subgoals(const std::vector<std::vector<double>>& x, int window, double min_rise);
-// Assigns K concepts to ordered candidate indices (documented in format-keys.md).
+// Assigns K concepts to ascending candidate indices: concept j takes rank
+// ceil((j+1) n / K) - 1 (an even spread ending at the last candidate); with
+// n < K, T is appended unless already last, and ranks repeat.
+// (docs/format-keys.md, "Baselines".)
 std::vector<int64_t> assign_in_order(const std::vector<int64_t>& candidates, int K, int64_t T);
 
 }  // namespace ig

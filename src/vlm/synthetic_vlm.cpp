@@ -87,14 +87,14 @@ SyntheticVlmParams synthetic_preset(const std::string& name) {
     p.para_gain_sd = 0.1, p.para_offset_sd = 0.005, p.para_shift_sd = 0.5, p.noise_sd = 0.005;
   } else if (name == "medium") {
     p.peak = 0.06, p.width_jitter = 0.3, p.shift_sd = 1.5;
-    p.confusion_prob = 0.3, p.confusion_height = 0.7;
-    p.lookalikes = 2, p.lookalike_height = 0.6;
+    p.confusion_prob = 0.25, p.confusion_height = 0.6;
+    p.lookalikes = 2, p.lookalike_height = 0.5;
     p.para_gain_sd = 0.2, p.para_offset_sd = 0.01, p.para_shift_sd = 1.5, p.noise_sd = 0.01;
   } else if (name == "high") {
-    p.peak = 0.05, p.width_jitter = 0.4, p.shift_sd = 3.0;
-    p.confusion_prob = 0.5, p.confusion_height = 0.9;
-    p.lookalikes = 3, p.lookalike_height = 0.85;
-    p.para_gain_sd = 0.3, p.para_offset_sd = 0.015, p.para_shift_sd = 3.0, p.noise_sd = 0.015;
+    p.peak = 0.05, p.width_jitter = 0.4, p.shift_sd = 2.5;
+    p.confusion_prob = 0.35, p.confusion_height = 0.75;
+    p.lookalikes = 2, p.lookalike_height = 0.7;
+    p.para_gain_sd = 0.3, p.para_offset_sd = 0.015, p.para_shift_sd = 2.0, p.noise_sd = 0.015;
   } else {
     fail("--preset", "unknown synthetic VLM preset '" + name + "' (expected low, medium or high)");
   }
@@ -149,9 +149,13 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
       std::vector<Peak> extra;
       for (int64_t j : {k - 1, k + 1})
         if (j >= 0 && j < K && u01(rng) < p.confusion_prob)
-          extra.push_back({static_cast<double>(key_times[i][j]), p.confusion_height * (0.7 + 0.6 * u01(rng))});
-      for (int64_t t : lookalike_frames(ep, key_times[i][k], p.lookalikes, 3.0 * width, mean, inv_std))
-        extra.push_back({static_cast<double>(t), p.lookalike_height * (0.7 + 0.6 * u01(rng))});
+          extra.push_back({key_times[i][j] + p.shift_sd * g01(rng), p.confusion_height * (0.7 + 0.6 * u01(rng))});
+      // Frames next to the key trivially look like it (that error is the
+      // shift and width above): look-alikes are sought at least 3 widths and
+      // 10 % of the trajectory away, and apart from each other.
+      const double exclude = std::max(3.0 * width, 0.1 * L);
+      for (int64_t t : lookalike_frames(ep, key_times[i][k], p.lookalikes, exclude, mean, inv_std))
+        extra.push_back({t + p.shift_sd * g01(rng), p.lookalike_height * (0.7 + 0.6 * u01(rng))});
       for (int64_t m = 0; m < M; ++m) {
         const int64_t j = k * M + m;
         float* row = s.series(i, k, m);

@@ -1,0 +1,227 @@
+// Scores files: round trip, every validation error of the issue (shape
+// mismatch with demos or spec, NaN/Inf, K > T, empty demos), and the
+// `precomputed` provider reading files written by h5py (an outside VLM).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+
+#include "core/error.h"
+#include "vlm/scores_file.h"
+#include "toy_demos.h"
+
+using ig::toy::error_of;
+
+namespace {
+
+ig::ConceptSpec toy_spec(int K = 5, int M = 3) {
+  ig::ConceptSpec s;
+  s.task = "PickCube";
+  const auto ev = ig::toy::events();
+  for (int k = 0; k < K; ++k) {
+    ig::Concept c;
+    c.description = "concept " + std::to_string(k);
+    for (int m = 0; m < M; ++m) c.paraphrases.push_back("c" + std::to_string(k) + " p" + std::to_string(m));
+    c.event = ev[k % 5];
+    s.concepts.push_back(c);
+  }
+  return s;
+}
+
+// Scores shaped for the toy demos 0..n-1, f = a recognisable function of (i,k,m,t).
+ig::Scores toy_scores(int n, int K = 5, int M = 3) {
+  ig::Scores s;
+  int64_t Tmax = 0;
+  for (int i = 0; i < n; ++i) Tmax = std::max(Tmax, ig::toy::toy_episode(i).ep.length() + 1);
+  s.scores = ig::Array<float>({n, K, M, Tmax}, 0.f);
+  for (int i = 0; i < n; ++i) {
+    s.lengths.push_back(static_cast<int32_t>(ig::toy::toy_episode(i).ep.length() + 1));
+    for (int k = 0; k < K; ++k)
+      for (int m = 0; m < M; ++m)
+        for (int64_t t = 0; t < Tmax; ++t) s.series(i, k, m)[t] = 0.2f + 0.001f * (i + 10 * k + 100 * m) + 1e-4f * t;
+  }
+  s.vlm = "test";
+  return s;
+}
+
+std::vector<int64_t> toy_lengths(int n) {
+  std::vector<int64_t> T;
+  for (int i = 0; i < n; ++i) T.push_back(ig::toy::toy_episode(i).ep.length());
+  return T;
+}
+
+bool has(const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; }
+
+int python(const std::string& code, const std::string& dir) {
+  const std::string py = dir + "/make.py";
+  std::ofstream(py) << code;
+  return std::system(("/usr/bin/python3 " + py).c_str());
+}
+
+}  // namespace
+
+TEST(ScoresFile, RoundTrip) {
+  ig::toy::Scratch d("scores_rt");
+  ig::Scores s = toy_scores(3);
+  s.image_embeddings = ig::Array<float>({3, s.Tmax(), 4}, 0.5f);
+  s.text_embeddings = ig::Array<float>({5, 3, 4}, 0.25f);
+  s.demos = "d.h5", s.concepts = "c.json", s.preset = "medium", s.seed = 7, s.logit_scale = 50, s.frame_stride = 2;
+  ig::write_scores(d / "s.h5", s);
+  const ig::Scores r = ig::read_scores(d / "s.h5");
+  EXPECT_EQ(r.scores.shape, s.scores.shape);
+  EXPECT_EQ(r.scores.data, s.scores.data);
+  EXPECT_EQ(r.lengths, s.lengths);
+  EXPECT_EQ(r.image_embeddings.shape, s.image_embeddings.shape);
+  EXPECT_EQ(r.text_embeddings.data, s.text_embeddings.data);
+  EXPECT_EQ(r.vlm, "test");
+  EXPECT_EQ(r.demos, "d.h5");
+  EXPECT_EQ(r.concepts, "c.json");
+  EXPECT_EQ(r.preset, "medium");
+  EXPECT_EQ(r.seed, 7);
+  EXPECT_EQ(r.logit_scale, 50);
+  EXPECT_EQ(r.frame_stride, 2);
+  EXPECT_NO_THROW(ig::validate_scores_against(r, "s.h5", toy_lengths(3), 5, 3));
+}
+
+TEST(ScoresFile, MismatchWithDemosOrSpecNamesTheDimension) {
+  const ig::Scores s = toy_scores(3);
+  auto err = [&](std::vector<int64_t> T, int K, int M) {
+    return error_of([&] { ig::validate_scores_against(s, "s.h5", T, K, M); });
+  };
+  EXPECT_TRUE(has(err(toy_lengths(4), 5, 3), "s.h5: scores: dimension N")) << err(toy_lengths(4), 5, 3);
+  EXPECT_TRUE(has(err(toy_lengths(3), 4, 3), "dimension K"));
+  EXPECT_TRUE(has(err(toy_lengths(3), 5, 10), "dimension M"));
+  auto T = toy_lengths(3);
+  T[1] += 1;
+  EXPECT_TRUE(has(err(T, 5, 3), "lengths[1]")) << err(T, 5, 3);
+  EXPECT_TRUE(has(err({}, 5, 3), "no episodes"));
+}
+
+TEST(ScoresFile, KLargerThanTrajectory) {
+  ig::Scores s;
+  s.scores = ig::Array<float>({1, 5, 1, 4}, 0.2f);
+  s.lengths = {4};
+  const std::string e = error_of([&] { ig::validate_scores_against(s, "s.h5", {3}, 5, 1); });
+  EXPECT_TRUE(has(e, "K = 5 key states cannot fit in trajectory 0")) << e;
+}
+
+TEST(ScoresFile, NanOrInfNamesTrajectoryAndConcept) {
+  ig::toy::Scratch d("scores_nan");
+  ig::Scores s = toy_scores(3);
+  s.series(2, 4, 1)[7] = std::numeric_limits<float>::quiet_NaN();
+  std::string e = error_of([&] { ig::write_scores(d / "s.h5", s); });
+  EXPECT_TRUE(has(e, "trajectory 2, concept 4, paraphrase 1: frame 7 is NaN")) << e;
+  s.series(2, 4, 1)[7] = std::numeric_limits<float>::infinity();
+  e = error_of([&] { ig::validate_scores(s, "s.h5"); });
+  EXPECT_TRUE(has(e, "is infinite")) << e;
+  // Padding may hold anything.
+  s.series(2, 4, 1)[7] = 0.2f;
+  s.series(0, 0, 0)[s.Tmax() - 1] = std::numeric_limits<float>::quiet_NaN();
+  ASSERT_LT(s.lengths[0], s.Tmax());
+  EXPECT_NO_THROW(ig::validate_scores(s, "s.h5"));
+}
+
+TEST(ScoresFile, BrokenFilesAreClearErrors) {
+  ig::toy::Scratch d("scores_broken");
+  std::ofstream(d / "junk.h5") << "not hdf5";
+  EXPECT_TRUE(has(error_of([&] { ig::read_scores(d / "junk.h5"); }), "not a readable HDF5 file"));
+  EXPECT_TRUE(has(error_of([&] { ig::read_scores(d / "missing.h5"); }), "missing.h5"));
+  ASSERT_EQ(python("import h5py, numpy as np\n"
+                   "with h5py.File('" + d / "nover.h5" + "', 'w') as f:\n"
+                   "    f['scores'] = np.zeros((1,1,1,3), 'f4')\n",
+                   d.path.string()),
+            0);
+  EXPECT_TRUE(has(error_of([&] { ig::read_scores(d / "nover.h5"); }), "version"));
+}
+
+TEST(ScoresFile, EmptyDemoFileIsRejected) {
+  ig::toy::Scratch d("scores_empty");
+  std::string e = error_of([&] {
+    ig::DemoWriter w(d / "empty.h5", ig::toy::env_info());
+    w.commit();
+    const ig::DemoReader r(d / "empty.h5");
+    ig::import_precomputed_scores(d / "whatever.h5", r, toy_spec());
+  });
+  EXPECT_TRUE(has(e, "no episodes") || has(e, "empty")) << e;
+}
+
+TEST(Precomputed, ScoresFromAnOutsideFile) {
+  ig::toy::Scratch d("pre_scores");
+  ig::toy::write_toy_demos(d / "demos.h5", 3);
+  const ig::DemoReader demos(d / "demos.h5");
+  const auto T = toy_lengths(3);
+  const int64_t Tf = *std::max_element(T.begin(), T.end()) + 1 + 5;  // extra padding, dropped on import
+  // f[i,k,m,t] = i + k/10 + m/100 + t/1000, written in float64 by h5py
+  ASSERT_EQ(python("import h5py, numpy as np\n"
+                   "i,k,m,t = np.meshgrid(np.arange(3), np.arange(5), np.arange(3), np.arange(" + std::to_string(Tf) +
+                       "), indexing='ij')\n"
+                   "with h5py.File('" + d / "blip.h5" + "', 'w') as f:\n"
+                   "    f['scores'] = i + k/10 + m/100 + t/1000\n"
+                   "    f.attrs['vlm'] = 'blip2'\n"
+                   "    f.attrs['logit_scale'] = 50.0\n",
+                   d.path.string()),
+            0);
+  const ig::Scores s = ig::import_precomputed_scores(d / "blip.h5", demos, toy_spec());
+  EXPECT_EQ(s.vlm, "blip2");
+  EXPECT_EQ(s.logit_scale, 50.0);
+  EXPECT_EQ(s.Tmax(), Tf - 5);
+  EXPECT_EQ(s.lengths[2], T[2] + 1);
+  EXPECT_NEAR(s.series(2, 3, 1)[17], 2 + 0.3 + 0.01 + 0.017, 1e-6);
+
+  // Wrong K for the spec -> error naming the shapes.
+  const std::string e = error_of([&] { ig::import_precomputed_scores(d / "blip.h5", demos, toy_spec(4, 3)); });
+  EXPECT_TRUE(has(e, "blip.h5: scores: shape [3,5,3,")) << e;
+  EXPECT_TRUE(has(e, "K=4")) << e;
+}
+
+TEST(Precomputed, EmbeddingsGiveDotProducts) {
+  ig::toy::Scratch d("pre_emb");
+  ig::toy::write_toy_demos(d / "demos.h5", 2);
+  const ig::DemoReader demos(d / "demos.h5");
+  const auto T = toy_lengths(2);
+  const int64_t Tf = *std::max_element(T.begin(), T.end()) + 1;
+  ASSERT_EQ(python("import h5py, numpy as np\n"
+                   "rng = np.random.default_rng(0)\n"
+                   "img = rng.standard_normal((2," + std::to_string(Tf) + ",6)).astype('f4')\n"
+                   "txt = rng.standard_normal((5,3,6)).astype('f4')\n"
+                   "with h5py.File('" + d / "emb.h5" + "', 'w') as f:\n"
+                   "    f['image_embeddings'] = img\n"
+                   "    f['text_embeddings'] = txt\n"
+                   "    f['reference'] = np.einsum('itd,kmd->ikmt', img.astype('f8'), txt.astype('f8'))\n",
+                   d.path.string()),
+            0);
+  const ig::Scores s = ig::import_precomputed_scores(d / "emb.h5", demos, toy_spec());
+  ASSERT_TRUE(s.has_embeddings());
+  EXPECT_EQ(s.vlm, "precomputed");
+  // numpy's einsum is the reference: read it back through the scores path.
+  ASSERT_EQ(python("import h5py, numpy as np\n"
+                   "with h5py.File('" + d / "emb.h5" + "') as f, h5py.File('" + d / "ref.h5" + "', 'w') as g:\n"
+                   "    g['scores'] = f['reference'][()]\n",
+                   d.path.string()),
+            0);
+  const ig::Scores ref = ig::import_precomputed_scores(d / "ref.h5", demos, toy_spec());
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 5; ++k)
+      for (int m = 0; m < 3; ++m)
+        for (int t = 0; t < s.lengths[i]; ++t)
+          ASSERT_NEAR(s.series(i, k, m)[t], ref.series(i, k, m)[t], 1e-5) << i << k << m << t;
+}
+
+TEST(Precomputed, MissingDatasetsAndShortFiles) {
+  ig::toy::Scratch d("pre_bad");
+  ig::toy::write_toy_demos(d / "demos.h5", 2);
+  const ig::DemoReader demos(d / "demos.h5");
+  ASSERT_EQ(python("import h5py, numpy as np\n"
+                   "with h5py.File('" + d / "none.h5" + "', 'w') as f:\n"
+                   "    f['other'] = np.zeros(3)\n"
+                   "with h5py.File('" + d / "short.h5" + "', 'w') as f:\n"
+                   "    f['scores'] = np.zeros((2,5,3,10), 'f4')\n",
+                   d.path.string()),
+            0);
+  std::string e = error_of([&] { ig::import_precomputed_scores(d / "none.h5", demos, toy_spec()); });
+  EXPECT_TRUE(has(e, "expected a dataset 'scores'")) << e;
+  e = error_of([&] { ig::import_precomputed_scores(d / "short.h5", demos, toy_spec()); });
+  EXPECT_TRUE(has(e, "short.h5: T: the file has 10 frames")) << e;
+}
