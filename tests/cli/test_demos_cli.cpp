@@ -1,0 +1,148 @@
+// `infoground demos generate | info | replay`, run as the real program on
+// small counts, and every bad input: exit code != 0, one line on stderr, no
+// output files.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "data/demo_file.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kShared = IG_SHARED_DIR;
+const std::string kReal = kShared + "/fixtures/real-demos/maniskill2_pickcube_v3_sim2real/trajectory.h5";
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Workspace {
+  fs::path dir;
+  Workspace() {
+    dir = fs::path(IG_BINARY_DIR) / "test_tmp" / ("demos_cli_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Workspace() { fs::remove_all(dir); }
+  std::string operator/(const std::string& f) const { return (dir / f).string(); }
+  Run run(const std::string& args) const {
+    const std::string out = (dir / ".stdout").string(), err = (dir / ".stderr").string();
+    const std::string cmd = std::string(IG_PROGRAM) + " --quiet " + args + " >" + out + " 2>" + err;
+    const int status = std::system(cmd.c_str());
+    Run r{WEXITSTATUS(status), slurp(out), slurp(err)};
+    fs::remove(out), fs::remove(err);
+    return r;
+  }
+  // Files (recursively) under dir, hidden ones included.
+  int64_t files_under(const std::string& sub) const {
+    if (!fs::exists(dir / sub)) return 0;
+    int64_t n = 0;
+    for (auto& e : fs::recursive_directory_iterator(dir / sub)) n += e.is_regular_file();
+    return n;
+  }
+};
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+void expect_one_line_error(const Run& r, const std::string& part) {
+  EXPECT_NE(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+TEST(DemosCli, GenerateInfoReplay) {
+  Workspace ws;
+  Run g = ws.run("demos generate --task PickCube --num 3 --seed 0 --workers 2 --out " + ws / "d");
+  ASSERT_EQ(g.code, 0) << g.err;
+  const std::string h5 = ws / "d/trajectory.state.pd_joint_delta_pos.h5";
+  EXPECT_NE(g.out.find("wrote 3 PickCube demonstrations to " + h5), std::string::npos) << g.out;
+  EXPECT_NE(g.out.find("expert raw success rate by style"), std::string::npos) << g.out;
+  EXPECT_EQ(ws.files_under("d"), 2);  // the .h5 and its .json, no temporaries
+
+  Run i = ws.run("demos info " + h5);
+  ASSERT_EQ(i.code, 0) << i.err;
+  EXPECT_NE(i.out.find("episodes: 3"), std::string::npos) << i.out;
+  EXPECT_NE(i.out.find("is_grasped"), std::string::npos) << i.out;
+  EXPECT_NE(i.out.find("frames: none stored"), std::string::npos) << i.out;
+  Run j = ws.run("demos info --json " + h5);
+  ASSERT_EQ(j.code, 0) << j.err;
+  const nlohmann::json s = nlohmann::json::parse(j.out);
+  EXPECT_EQ(s["episodes"], 3);
+  EXPECT_EQ(s["obs_dim"], 51);
+  EXPECT_EQ(s["action_dim"], 8);
+
+  Run r = ws.run("demos replay " + h5);
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_EQ(lines(r.out), 4) << r.out;  // 3 episodes + overall
+  EXPECT_NE(r.out.find("overall: max |obs - stored|"), std::string::npos) << r.out;
+
+  const std::string rendered = ws / "d/rendered.h5";
+  Run rr = ws.run("demos replay " + h5 + " --episode 1 --render 32 --render-out " + rendered);
+  ASSERT_EQ(rr.code, 0) << rr.err;
+  ig::DemoReader back(rendered);
+  ASSERT_EQ(back.size(), 1);
+  EXPECT_TRUE(back.has_frames());
+  const ig::Episode e = back.read(0, true);
+  EXPECT_EQ(e.frames.shape, (std::vector<int64_t>{e.length() + 1, 32, 32, 3}));
+  EXPECT_EQ(e.obs.data, ig::DemoReader(h5).read(1).obs.data);
+}
+
+TEST(DemosCli, InfoReadsRealManiSkill2File) {
+  Workspace ws;
+  Run i = ws.run("demos info " + kReal);
+  ASSERT_EQ(i.code, 0) << i.err;
+  EXPECT_NE(i.out.find("env_id: PickCube-v3"), std::string::npos) << i.out;
+  EXPECT_NE(i.out.find("episodes: 10"), std::string::npos) << i.out;
+  EXPECT_NE(i.out.find("obs dim 61, action dim 7, state dim 100"), std::string::npos) << i.out;
+}
+
+TEST(DemosCli, GenerateBadInputsLeaveNoOutput) {
+  Workspace ws;
+  const std::string out = " --out " + ws / "g";
+  expect_one_line_error(ws.run("demos generate --task NoSuchTask --num 2" + out), "unknown task 'NoSuchTask'");
+  expect_one_line_error(ws.run("demos generate --task PickCube --num 0" + out), "--num");
+  expect_one_line_error(ws.run("demos generate --task PickCube --num -3" + out), "--num");
+  expect_one_line_error(ws.run("demos generate --task PickCube --num 2 --style nope" + out), "unknown style 'nope'");
+  EXPECT_EQ(ws.files_under("g"), 0);
+  // A directory that cannot be created (a regular file is in the way).
+  std::ofstream(ws / "file") << "x";
+  expect_one_line_error(ws.run("demos generate --task PickCube --num 2 --out " + ws / "file/sub"), ws / "file/sub");
+  EXPECT_EQ(ws.files_under(""), 1);
+}
+
+TEST(DemosCli, InfoAndReplayRejectBrokenFiles) {
+  Workspace ws;
+  const std::string edge = kShared + "/fixtures/real-demos/edge_cases/";
+  for (const char* f : {"ms2_unclosed_LiftCube-v0_20250411_093829.h5", "ms3_unclosed_PickCube-v1_20241206_140135.h5",
+                        "ms3_truncated_96B.h5"})
+    expect_one_line_error(ws.run(std::string("demos info ") + edge + f), std::string(f) + ": not a readable HDF5 file");
+  expect_one_line_error(ws.run("demos info " + edge + "ms3_empty_no_trajectories_800B.h5"), "contains no trajectories");
+  expect_one_line_error(ws.run("demos info " + ws / "missing.h5"), "missing.h5: file not found");
+  fs::copy_file(kReal, ws / "lonely.h5");
+  expect_one_line_error(ws.run("demos info " + ws / "lonely.h5"), "lonely.json: missing");
+  expect_one_line_error(ws.run("demos replay " + edge + "ms3_truncated_96B.h5"), "not a readable HDF5 file");
+  // Another simulator's episodes cannot be replayed here; nothing written.
+  expect_one_line_error(ws.run("demos replay " + kReal + " --render-out " + ws / "r.h5"), "actions");
+  EXPECT_FALSE(fs::exists(ws / "r.h5"));
+  EXPECT_EQ(ws.files_under(""), 1);  // lonely.h5 only
+}
