@@ -18,7 +18,7 @@ namespace {
 const std::string kShared = IG_SHARED_DIR;
 const std::string kReal = kShared + "/fixtures/real-demos/maniskill2_pickcube_v3_sim2real/trajectory.h5";
 
-struct Run {
+struct CliRun {
   int code;
   std::string out, err;
 };
@@ -39,11 +39,11 @@ struct Workspace {
   }
   ~Workspace() { fs::remove_all(dir); }
   std::string operator/(const std::string& f) const { return (dir / f).string(); }
-  Run run(const std::string& args) const {
+  CliRun run(const std::string& args) const {
     const std::string out = (dir / ".stdout").string(), err = (dir / ".stderr").string();
     const std::string cmd = std::string(IG_PROGRAM) + " --quiet " + args + " >" + out + " 2>" + err;
     const int status = std::system(cmd.c_str());
-    Run r{WEXITSTATUS(status), slurp(out), slurp(err)};
+    CliRun r{WEXITSTATUS(status), slurp(out), slurp(err)};
     fs::remove(out), fs::remove(err);
     return r;
   }
@@ -62,7 +62,7 @@ int lines(const std::string& s) {
   return n;
 }
 
-void expect_one_line_error(const Run& r, const std::string& part) {
+void expect_one_line_error(const CliRun& r, const std::string& part) {
   EXPECT_NE(r.code, 0) << r.out << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
@@ -72,32 +72,32 @@ void expect_one_line_error(const Run& r, const std::string& part) {
 
 TEST(DemosCli, GenerateInfoReplay) {
   Workspace ws;
-  Run g = ws.run("demos generate --task PickCube --num 3 --seed 0 --workers 2 --out " + ws / "d");
+  CliRun g = ws.run("demos generate --task PickCube --num 3 --seed 0 --workers 2 --out " + ws / "d");
   ASSERT_EQ(g.code, 0) << g.err;
   const std::string h5 = ws / "d/trajectory.state.pd_joint_delta_pos.h5";
   EXPECT_NE(g.out.find("wrote 3 PickCube demonstrations to " + h5), std::string::npos) << g.out;
   EXPECT_NE(g.out.find("expert raw success rate by style"), std::string::npos) << g.out;
   EXPECT_EQ(ws.files_under("d"), 2);  // the .h5 and its .json, no temporaries
 
-  Run i = ws.run("demos info " + h5);
+  CliRun i = ws.run("demos info " + h5);
   ASSERT_EQ(i.code, 0) << i.err;
   EXPECT_NE(i.out.find("episodes: 3"), std::string::npos) << i.out;
   EXPECT_NE(i.out.find("is_grasped"), std::string::npos) << i.out;
   EXPECT_NE(i.out.find("frames: none stored"), std::string::npos) << i.out;
-  Run j = ws.run("demos info --json " + h5);
+  CliRun j = ws.run("demos info --json " + h5);
   ASSERT_EQ(j.code, 0) << j.err;
   const nlohmann::json s = nlohmann::json::parse(j.out);
   EXPECT_EQ(s["episodes"], 3);
   EXPECT_EQ(s["obs_dim"], 51);
   EXPECT_EQ(s["action_dim"], 8);
 
-  Run r = ws.run("demos replay " + h5);
+  CliRun r = ws.run("demos replay " + h5);
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   EXPECT_EQ(lines(r.out), 4) << r.out;  // 3 episodes + overall
   EXPECT_NE(r.out.find("overall: max |obs - stored|"), std::string::npos) << r.out;
 
   const std::string rendered = ws / "d/rendered.h5";
-  Run rr = ws.run("demos replay " + h5 + " --episode 1 --render 32 --render-out " + rendered);
+  CliRun rr = ws.run("demos replay " + h5 + " --episode 1 --render 32 --render-out " + rendered);
   ASSERT_EQ(rr.code, 0) << rr.err;
   ig::DemoReader back(rendered);
   ASSERT_EQ(back.size(), 1);
@@ -109,7 +109,7 @@ TEST(DemosCli, GenerateInfoReplay) {
 
 TEST(DemosCli, InfoReadsRealManiSkill2File) {
   Workspace ws;
-  Run i = ws.run("demos info " + kReal);
+  CliRun i = ws.run("demos info " + kReal);
   ASSERT_EQ(i.code, 0) << i.err;
   EXPECT_NE(i.out.find("env_id: PickCube-v3"), std::string::npos) << i.out;
   EXPECT_NE(i.out.find("episodes: 10"), std::string::npos) << i.out;
