@@ -54,7 +54,12 @@ target_include_directories(ig_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(ig_core PRIVATE IG_DATA_DIR="${CMAKE_SOURCE_DIR}")
 ig_stage(data   DEPS ig_core ${H5_LIBS})
 ig_stage(sim    DEPS ig_data mujoco::mujoco ${OSMESA_LIB} PNG::PNG)
-ig_stage(concepts DEPS ig_core)
+# Debian builds cpp-httplib as a compiled library with OpenSSL, zlib and
+# brotli; its header must see the same CPPHTTPLIB_* defines (they change the
+# classes' layout), which its pkg-config file supplies.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+ig_stage(concepts DEPS ig_core PkgConfig::HTTPLIB)
 target_include_directories(ig_concepts SYSTEM PUBLIC ${HTTPLIB_INCLUDE})
 ig_stage(vlm    DEPS ig_data ig_concepts)
 ig_stage(clip   TORCH DEPS ig_vlm ig_sim PNG::PNG ZLIB::ZLIB)
