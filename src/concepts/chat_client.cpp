@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <thread>
@@ -68,6 +69,8 @@ ChatClient::ChatClient(LlmEndpoint endpoint) : ep_(std::move(endpoint)) {
   if (ep_.model.empty()) fail("--model", "is empty");
   if (!(ep_.timeout_s > 0)) fail("--timeout", "must be > 0 seconds");
   if (ep_.retries < 0) fail("--retries", "must be >= 0");
+  if (!ep_.ca_cert_path.empty() && !std::filesystem::is_regular_file(ep_.ca_cert_path))
+    fail("--ca-cert", ep_.ca_cert_path + ": no such file");
   scheme_host_port_ = m[1].str() + "://" + m[2].str();
   std::string path = m[3].str();
   while (!path.empty() && path.back() == '/') path.pop_back();
@@ -110,6 +113,7 @@ std::vector<std::string> ChatClient::complete(const std::vector<ChatMessage>& me
     retry_after = 0;
     httplib::Client cli(scheme_host_port_);
     set_timeout(cli, ep_.timeout_s);
+    if (!ep_.ca_cert_path.empty()) cli.set_ca_cert_path(ep_.ca_cert_path.c_str());
     ++requests_;
     const auto t0 = std::chrono::steady_clock::now();
     auto res = cli.Post(path_, headers, payload, "application/json");
@@ -131,10 +135,15 @@ std::vector<std::string> ChatClient::complete(const std::vector<ChatMessage>& me
         case httplib::Error::Write:
           last_problem = "the connection closed while sending the request";
           break;
+        // TLS problems are settings, not luck: retrying will not help.
         case httplib::Error::SSLConnection:
+          fail(display_url_, "", "TLS handshake failed (not retried)");
         case httplib::Error::SSLLoadingCerts:
+          fail(display_url_, "", "could not load the CA certificates (not retried)");
         case httplib::Error::SSLServerVerification:
-          fail(display_url_, "", "TLS failed (" + httplib::to_string(res.error()) + "); not retried");
+          fail(display_url_, "",
+               "the server's TLS certificate could not be verified; for a private CA pass it with --ca-cert "
+               "(not retried)");
         default:
           last_problem = "request failed (" + httplib::to_string(res.error()) + ")";
       }

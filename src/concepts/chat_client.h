@@ -30,6 +30,7 @@ struct LlmEndpoint {
   double timeout_s = 60;    // connect timeout and longest wait for the next byte of the response
   int retries = 3;          // extra attempts after connection errors, timeouts, 429 and 5xx
   double backoff_s = 1.0;   // wait before retry r (0-based) is backoff_s * 2^r, or Retry-After if longer
+  std::string ca_cert_path;  // https: PEM file of extra trusted CAs (a private server); "" = system store
 };
 
 struct ChatOptions {

@@ -213,3 +213,41 @@ TEST_F(ChatClientTest, BadSettingsAreClearErrors) {
   ep.model = "";
   EXPECT_EQ(error_of([&] { ChatClient c(ep); }), "--model: is empty");
 }
+
+TEST_F(ChatClientTest, HttpsChecksTheServerCertificate) {
+  // A real TLS server with a self-signed certificate for 127.0.0.1.
+  const std::string tls = std::string(IG_SOURCE_DIR) + "/tests/concepts/tls/";
+  httplib::SSLServer server((tls + "cert.pem").c_str(), (tls + "key.pem").c_str());
+  ASSERT_TRUE(server.is_valid());
+  server.Post("/v1/chat/completions", [](const httplib::Request& req, httplib::Response& res) {
+    res.set_content(completion({"over tls: " + req.get_header_value("Authorization")}).body, "application/json");
+  });
+  const int port = server.bind_to_any_port("127.0.0.1");
+  std::thread thread([&] { server.listen_after_bind(); });
+  struct Stop {
+    httplib::SSLServer& s;
+    std::thread& t;
+    ~Stop() {
+      s.stop();
+      t.join();
+    }
+  } stop{server, thread};
+  while (!server.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const std::string url = "https://127.0.0.1:" + std::to_string(port) + "/v1";
+
+  // Not in the system's CA store: refused, and not retried.
+  ChatClient untrusted(endpoint(url));
+  const std::string e = error_of([&] { untrusted.complete(kHello, ChatOptions{}); });
+  EXPECT_EQ(e, url + "/chat/completions: the server's TLS certificate could not be verified; for a private CA "
+                     "pass it with --ca-cert (not retried)");
+  EXPECT_EQ(untrusted.requests_sent(), 1);
+
+  // Trusted explicitly (--ca-cert): works, and the key travels encrypted.
+  auto ep = endpoint(url);
+  ep.ca_cert_path = tls + "cert.pem";
+  ChatClient trusted(ep);
+  EXPECT_EQ(trusted.complete(kHello, ChatOptions{}), std::vector<std::string>{std::string("over tls: Bearer ") + kKey});
+
+  ep.ca_cert_path = tls + "missing.pem";
+  EXPECT_EQ(error_of([&] { ChatClient c(ep); }), "--ca-cert: " + tls + "missing.pem: no such file");
+}

@@ -1,0 +1,59 @@
+// `infoground concepts`: key-state descriptions and their paraphrases from a
+// language model behind an OpenAI-compatible API (docs/concepts-llm.md).
+#include <cstdio>
+#include <memory>
+
+#include "cli/command.h"
+#include "concepts/chat_client.h"
+#include "concepts/llm_concepts.h"
+#include "core/atomic_file.h"
+
+namespace {
+
+struct ConceptsArgs {
+  ig::LlmConceptRequest request;
+  ig::LlmEndpoint endpoint;
+  std::string out;
+};
+
+void setup(CLI::App& app) {
+  auto a = std::make_shared<ConceptsArgs>();
+  auto* sub = app.add_subcommand(
+      "concepts", "Ask a language model (OpenAI-compatible API) for a task's key states and their paraphrases");
+  sub->add_option("--task-text", a->request.task_text, "the task objective, in words")->required();
+  sub->add_option("--success-text", a->request.success_text, "the success metric, in words")->required();
+  sub->add_option("--k", a->request.K, "number of key states K")->capture_default_str();
+  sub->add_option("--paraphrases", a->request.M, "paraphrases per key state M")->capture_default_str();
+  sub->add_option("--llm-url", a->endpoint.url, "API base URL, e.g. http://127.0.0.1:8080/v1 or https://api.openai.com/v1")
+      ->required();
+  sub->add_option("--model", a->endpoint.model, "model name sent to the API")->required();
+  sub->add_option("--out", a->out, "concept spec to write (JSON)")->required();
+  sub->add_option("--task", a->request.task, "task name recorded in the spec, e.g. StackCube");
+  sub->add_option("--samples", a->request.samples, "answers drawn for self-consistency")->capture_default_str();
+  sub->add_option("--temperature", a->request.temperature, "sampling temperature")->capture_default_str();
+  sub->add_option("--max-tokens", a->request.max_tokens, "max_tokens per answer")->capture_default_str();
+  sub->add_option("--seed", a->request.seed, "sampling seed (request r sends seed + r)")->capture_default_str();
+  sub->add_option("--timeout", a->endpoint.timeout_s, "seconds to wait for a connection or the next response byte")
+      ->capture_default_str();
+  sub->add_option("--retries", a->endpoint.retries, "retries after connection errors, timeouts, 429 and 5xx")
+      ->capture_default_str();
+  sub->add_option("--api-key-env", a->endpoint.api_key_env,
+                  "environment variable holding the API key (sent as a Bearer token; unset: none sent)")
+      ->capture_default_str();
+  sub->add_option("--ca-cert", a->endpoint.ca_cert_path,
+                  "https: PEM file of CA certificates to trust besides the system's (a private server)");
+  sub->callback([a] {
+    { ig::AtomicFile check(a->out); }  // an unwritable --out fails now, not after minutes of LLM calls
+    ig::ChatClient client(a->endpoint);
+    client.on_retry([](const std::string& note) { std::fprintf(stderr, "infoground: %s\n", note.c_str()); });
+    const ig::ConceptSpec spec = ig::concepts_from_llm(client, a->request);
+    ig::write_concept_spec(a->out, spec);
+    std::printf("wrote %s: %d key states x %d paraphrases (sample %d of %d chosen)\n", a->out.c_str(), spec.K(),
+                spec.M(), spec.source["chosen_sample"].get<int>() + 1, a->request.samples);
+    for (int k = 0; k < spec.K(); ++k) std::printf("  %d. %s\n", k + 1, spec.concepts[k].description.c_str());
+  });
+}
+
+}  // namespace
+
+IG_REGISTER_COMMAND(setup);
