@@ -7,11 +7,11 @@ namespace ig::sim {
 const std::vector<ExpertStyle>& expert_style_table() {
   static const std::vector<ExpertStyle> table = {
       // Straight lines at full speed, nearest grasp yaw, no pauses.
-      {"direct", 0.05, 0.04, 0.025, 0.6, 0, 0, 0.0, 0.02},
+      {"direct", 0.05, 0.04, 0.015, 0.5, 0, 0, 0.0, 0.02},
       // High approach, a high via-point while carrying, the other grasp yaw.
-      {"high_arc", 0.12, 0.10, 0.03, 0.6, 1, 0, 0.35, 0.03},
+      {"high_arc", 0.12, 0.10, 0.02, 0.5, 1, 0, 0.35, 0.03},
       // Slow with ease-in, pauses around grasp and release, more noise.
-      {"cautious", 0.08, 0.06, 0.012, 0.35, 0, 3, 0.0, 0.05},
+      {"cautious", 0.08, 0.06, 0.009, 0.3, 0, 3, 0.0, 0.05},
   };
   return table;
 }

@@ -48,16 +48,16 @@ std::string scene_xml(const std::string& model_name, const std::string& task_bod
     // Arm joints: reflected rotor inertia (armature) as on the real arm.
     << " <default class=\"panda_arm\"><joint type=\"hinge\" axis=\"0 0 1\" armature=\"0.05\" damping=\"0\"/></default>\n"
     << " <default class=\"panda_finger\"><joint type=\"slide\" axis=\"0 1 0\" range=\"0 " << panda::kFingerMax
-    << "\" armature=\"0.001\" damping=\"0\"/></default>\n"
+    << "\" armature=\"0.1\" damping=\"0\"/></default>\n"
     // Robot geoms collide with the world and objects (contype 1) but not
     // with each other (conaffinity 0).
     << " <default class=\"panda_col\"><geom contype=\"1\" conaffinity=\"0\" rgba=\"0.92 0.92 0.95 1\" "
        "friction=\"1 0.005 0.0001\"/></default>\n"
     << " <default class=\"panda_pad\"><geom type=\"box\" size=\"0.01 0.005 0.012\" contype=\"1\" conaffinity=\"0\" "
-       "condim=\"4\" friction=\"2 0.02 0.0001\" solref=\"0.01 1\" solimp=\"0.95 0.99 0.001\" "
+       "condim=\"4\" friction=\"2 0.02 0.0001\" solref=\"0.004 1\" solimp=\"0.99 0.999 0.001\" "
        "rgba=\"0.2 0.2 0.2 1\"/></default>\n"
     << " <default class=\"object\"><geom contype=\"1\" conaffinity=\"1\" condim=\"4\" density=\"1000\" "
-       "friction=\"1 0.02 0.0001\" solref=\"0.01 1\" solimp=\"0.95 0.99 0.001\"/></default>\n"
+       "friction=\"1 0.02 0.0001\" solref=\"0.004 1\" solimp=\"0.99 0.999 0.001\"/></default>\n"
     << " <default class=\"marker\"><geom contype=\"0\" conaffinity=\"0\" group=\"0\"/></default>\n"
     << "</default>\n"
     << "<worldbody>\n"
