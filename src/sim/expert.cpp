@@ -65,8 +65,10 @@ ExpertRun run_expert(const std::string& task, const std::string& style_name, uin
 
   std::map<std::string, bool> flags;
   float action[8];
-  // ManiSkill2's demonstrations end at the first success; otherwise the
-  // episode runs to the step limit and counts as failed.
+  // ManiSkill2's demonstrations end at the first success. Ours end at the
+  // first success once the expert has acted in its last phase, so every
+  // phase of a successful episode appears in phase[] (a few steps past the
+  // first success at most); otherwise at the step limit (failed).
   while (env->elapsed_steps() < env->max_episode_steps()) {
     expert->act(action);
     ep.phase.push_back(expert->phase());
@@ -77,7 +79,7 @@ ExpertRun run_expert(const std::string& task, const std::string& style_name, uin
     flags = env->evaluate();
     for (const auto& [name, v] : flags) ep.flags[name].push_back(v ? 1 : 0);
     ep.success.push_back(flags.at("success") ? 1 : 0);
-    if (flags.at("success")) break;
+    if (flags.at("success") && expert->in_last_phase()) break;
   }
   run.success = !flags.empty() && flags.at("success");
   ep.info = nlohmann::json::object();

@@ -11,14 +11,20 @@ namespace ig::sim {
 ExpertPolicy::ExpertPolicy(MujocoEnv& env, const ExpertStyle& style, uint64_t seed)
     : env_(env), style_(style), rng_(seed ^ 0x9e3779b97f4a7c15ULL) {}
 
-void ExpertPolicy::act(float action[8]) {
-  const int last = static_cast<int>(phase_names().size()) - 1;
-  if (phase_ < last && phase_done(phase_)) {
+void ExpertPolicy::advance_phase() {
+  if (advanced_) return;
+  advanced_ = true;
+  if (!in_last_phase() && phase_done(phase_)) {
     ++phase_;
     steps_in_phase_ = 0;
   }
+}
+
+void ExpertPolicy::act(float action[8]) {
+  advance_phase();
   phase_action(phase_, action);
   ++steps_in_phase_;
+  advanced_ = false;
 }
 
 double ExpertPolicy::dist(const std::array<double, 3>& a, const std::array<double, 3>& b) {

@@ -19,9 +19,14 @@ class ExpertPolicy {
   virtual ~ExpertPolicy() = default;
 
   // Advances the phase if the current one's goal holds in the current
-  // state, then writes the 8-D action for the (possibly new) phase.
+  // state (at most once per control step), then writes the 8-D action for
+  // the (possibly new) phase.
   void act(float action[8]);
+  // Just the phase update of act(), e.g. to see whether the expert would
+  // now be in its last phase; act() then does not advance again.
+  void advance_phase();
   int phase() const { return phase_; }
+  bool in_last_phase() const { return phase_ + 1 == static_cast<int>(phase_names().size()); }
   virtual std::vector<std::string> phase_names() const = 0;
 
  protected:
@@ -55,6 +60,7 @@ class ExpertPolicy {
 
  private:
   int phase_ = 0, steps_in_phase_ = 0;
+  bool advanced_ = false;  // advance_phase() ran since the last action
 };
 
 }  // namespace ig::sim

@@ -64,7 +64,7 @@ std::string body_xml() {
     << "        <geom class=\"panda_col\" type=\"capsule\" fromto=\"0 0 -0.03 0 0 0.07\" size=\"0.04\"/>\n"
     << "        <body name=\"panda_link8\" pos=\"0 0 0.107\">\n"
     // The hand, rotated -45 deg about z relative to the flange.
-    << "         <body name=\"" << kHandBody << "\" quat=\"0.9238795 0 0 -0.3826834\">\n"
+    << "         <body name=\"" << kHandBody << "\" quat=\"0.92387953251128674 0 0 -0.38268343236508978\">\n"
     << "          <inertial pos=\"-0.01 0 0.03\" mass=\"0.73\" diaginertia=\"0.0010 0.0025 0.0017\"/>\n"
     << "          <geom class=\"panda_col\" type=\"box\" size=\"0.025 0.1 0.028\" pos=\"0 0 0.03\"/>\n"
     << "          <site name=\"" << kTcpSite << "\" pos=\"0 0 " << kTcpOffset << "\" size=\"0.005\" group=\"4\"/>\n"
