@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "sim/expert_faucet.h"
 #include "sim/expert_peg.h"
 #include "sim/pick_cube_expert.h"
 #include "sim/stack_cube_expert.h"
@@ -17,6 +18,7 @@ std::unique_ptr<ExpertPolicy> make_expert(Env& env, const ExpertStyle& style, ui
   if (auto* p = dynamic_cast<PickCube*>(&env)) return std::make_unique<PickCubeExpert>(*p, style, seed);
   if (auto* s = dynamic_cast<StackCube*>(&env)) return std::make_unique<StackCubeExpert>(*s, style, seed);
   if (auto* p = dynamic_cast<PegInsertionSide*>(&env)) return std::make_unique<PegInsertionExpert>(*p, style, seed);
+  if (auto* f = dynamic_cast<TurnFaucet*>(&env)) return std::make_unique<TurnFaucetExpert>(*f, style, seed);
   fail("task", "no scripted expert for task '" + env.task() + "'");
 }
 
@@ -45,6 +47,7 @@ std::vector<std::string> expert_phases(const std::string& task) {
   if (task == "PickCube") return PickCubeExpert::names();
   if (task == "StackCube") return StackCubeExpert::names();
   if (task == "PegInsertionSide") return PegInsertionExpert::names();
+  if (task == "TurnFaucet") return TurnFaucetExpert::names();
   make_env(task);  // unknown task: ig::Error listing the known ones
   fail("task", "no scripted expert for task '" + task + "'");
 }

@@ -4,15 +4,17 @@
 #include "sim/peg_insertion.h"
 #include "sim/pick_cube.h"
 #include "sim/stack_cube.h"
+#include "sim/turn_faucet.h"
 
 namespace ig::sim {
 
-std::vector<std::string> task_names() { return {"PickCube", "StackCube", "PegInsertionSide"}; }
+std::vector<std::string> task_names() { return {"PickCube", "StackCube", "PegInsertionSide", "TurnFaucet"}; }
 
 std::unique_ptr<Env> make_env(const std::string& task) {
   if (task == "PickCube") return std::make_unique<PickCube>();
   if (task == "StackCube") return std::make_unique<StackCube>();
   if (task == "PegInsertionSide") return std::make_unique<PegInsertionSide>();
+  if (task == "TurnFaucet") return std::make_unique<TurnFaucet>();
   std::string known;
   for (const auto& t : task_names()) known += (known.empty() ? "" : ", ") + t;
   fail("task", "unknown task '" + task + "' (known: " + known + ")");
