@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "core/error.h"
+#include "sim/expert_faucet.h"
+#include "sim/expert_peg.h"
 #include "sim/pick_cube_expert.h"
 #include "sim/stack_cube_expert.h"
 
@@ -15,6 +17,8 @@ namespace {
 std::unique_ptr<ExpertPolicy> make_expert(Env& env, const ExpertStyle& style, uint64_t seed) {
   if (auto* p = dynamic_cast<PickCube*>(&env)) return std::make_unique<PickCubeExpert>(*p, style, seed);
   if (auto* s = dynamic_cast<StackCube*>(&env)) return std::make_unique<StackCubeExpert>(*s, style, seed);
+  if (auto* p = dynamic_cast<PegInsertionSide*>(&env)) return std::make_unique<PegInsertionExpert>(*p, style, seed);
+  if (auto* f = dynamic_cast<TurnFaucet*>(&env)) return std::make_unique<TurnFaucetExpert>(*f, style, seed);
   fail("task", "no scripted expert for task '" + env.task() + "'");
 }
 
@@ -42,6 +46,8 @@ std::vector<std::string> expert_styles(const std::string& task) {
 std::vector<std::string> expert_phases(const std::string& task) {
   if (task == "PickCube") return PickCubeExpert::names();
   if (task == "StackCube") return StackCubeExpert::names();
+  if (task == "PegInsertionSide") return PegInsertionExpert::names();
+  if (task == "TurnFaucet") return TurnFaucetExpert::names();
   make_env(task);  // unknown task: ig::Error listing the known ones
   fail("task", "no scripted expert for task '" + task + "'");
 }
@@ -65,8 +71,10 @@ ExpertRun run_expert(const std::string& task, const std::string& style_name, uin
 
   std::map<std::string, bool> flags;
   float action[8];
-  // ManiSkill2's demonstrations end at the first success; otherwise the
-  // episode runs to the step limit and counts as failed.
+  // ManiSkill2's demonstrations end at the first success. Ours end at the
+  // first success once the expert has acted in its last phase, so every
+  // phase of a successful episode appears in phase[] (a few steps past the
+  // first success at most); otherwise at the step limit (failed).
   while (env->elapsed_steps() < env->max_episode_steps()) {
     expert->act(action);
     ep.phase.push_back(expert->phase());
@@ -77,7 +85,7 @@ ExpertRun run_expert(const std::string& task, const std::string& style_name, uin
     flags = env->evaluate();
     for (const auto& [name, v] : flags) ep.flags[name].push_back(v ? 1 : 0);
     ep.success.push_back(flags.at("success") ? 1 : 0);
-    if (flags.at("success")) break;
+    if (flags.at("success") && expert->in_last_phase()) break;
   }
   run.success = !flags.empty() && flags.at("success");
   ep.info = nlohmann::json::object();

@@ -40,9 +40,16 @@ struct FaucetModel {
   int arms = 1;               // cross/star: number of arms; wheel: spokes
   double grip_fraction = 0.8; // grip point at grip_fraction * arm_length on the reference arm
 
-  // Derived: grip point in the handle frame (where an expert pushes, the
-  // point whose world position the observation reports).
+  // Wheels carry a crank pin on the rim at spoke 0, standing out of the
+  // wheel's plane along the axis, so a finger can push it from outside.
+  static constexpr double kPinRadius = 0.006, kPinLength = 0.04;
+
+  // Derived: the grip point in the handle frame, where an expert pushes (on
+  // the reference arm, or on the wheel's pin).
   std::array<double, 3> grip_local() const;
+  // Half-size of the handle at the grip point across the push direction
+  // (the tangent of the grip point's circle).
+  double push_half_width() const;
 };
 
 // All models, training first then zero-shot, in their fixed order.
@@ -59,9 +66,10 @@ const std::string& faucet_model_for_seed(uint64_t seed);
 // with base geoms "faucet_base*", child body "faucet_handle" with hinge
 // "faucet_joint" (range [q_min, q_max], ref so that qpos = q), handle geoms
 // "handle*", site "handle_grip" at the grip point.
-std::string faucet_mjcf(const FaucetModel& m, std::array<double, 3> pos, double yaw);
-// The matching <contact> entry: the base is welded to the world, so MuJoCo's
-// parent filter does not apply and the hub would rub on the base top.
-std::string faucet_contact_mjcf();
+std::string faucet_mjcf(const FaucetModel& m, std::array<double, 3> pos, double yaw);// Collision bits: the base is welded to the world, so MuJoCo's parent filter
+// does not keep the hub from rubbing on it; base geoms are contype 0 /
+// conaffinity 1 and handle geoms contype 2 / conaffinity 1, so base and
+// handle never collide while both collide with the table, objects and the
+// robot (contype 1).
 
 }  // namespace ig::sim
