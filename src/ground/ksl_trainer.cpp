@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/runtime.h"
+#include "ground/grounding_inputs.h"
 #include "ground/loss_compat.h"
 #include "ground/loss_entropy.h"
 #include "ground/loss_infoboost.h"
@@ -157,6 +158,58 @@ KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
   inf.train_seconds = secs;
   inf.parameters = net->parameter_count();
   return inf;
+}
+
+std::vector<std::string> ksl_method_names() { return {"infoground", "ksl-vlm-only"}; }
+
+bool is_ksl_method(const std::string& method) {
+  for (const auto& m : ksl_method_names())
+    if (m == method) return true;
+  return false;
+}
+
+Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGroundOptions& go) {
+  if (!is_ksl_method(method)) fail("--method", "'" + method + "' is not a KSL-Net method");
+  KslTrainOptions o = go.train;
+  if (method == "ksl-vlm-only") o.lambda_info = 0;
+  validate(o);
+  const TrajectoryFeatures data = grounding_features(in, go.logit_scale, go.length);
+  const double tau = go.logit_scale < 0 ? in.scores->logit_scale : go.logit_scale;
+  nlohmann::json params = {
+      {"seed", o.seed},           {"epochs", o.epochs},
+      {"batch", o.batch},         {"lr", o.lr},
+      {"lr_schedule", "cosine"},  {"optimizer", "adam"},
+      {"weight_decay", o.weight_decay},
+      {"dt", o.dt},               {"dt2", o.dt2},
+      {"lambda_info", o.lambda_info},
+      {"lambda_ent", o.lambda_ent},
+      {"lambda_order", o.lambda_order},
+      {"margin", o.margin},       {"alternate_fraction", o.alternate_fraction},
+      {"width", o.width},         {"conv_layers", o.conv_layers},
+      {"kernel", o.kernel},       {"mlp_width", o.mlp_width},
+      {"dropout", o.dropout},     {"logit_scale", tau},
+      {"length", length_strategy_name(go.length)},
+      {"normalised_length", data.T},
+      {"concept_embedding", data.one_hot_concepts ? "one-hot" : "mean text embedding"},
+      {"image_embeddings", in.scores->has_embeddings()},
+      {"inference", "round(soft index)"},
+      {"threads", ig::num_threads()},
+  };
+  KslResult r = train_ksl(data, o);
+  const EpochLog& last = r.history.back();
+  params["training"] = {{"seconds", r.train_seconds},
+                        {"seconds_per_epoch", r.train_seconds / static_cast<double>(o.epochs)},
+                        {"parameters", r.parameters},
+                        {"final_loss",
+                         {{"total", last.total}, {"comp", last.comp}, {"infoboost", last.info},
+                          {"entropy", last.ent}, {"order", last.order}}}};
+  Keys keys = empty_keys(in, method, params);
+  for (int64_t i = 0; i < in.N(); ++i)
+    for (int k = 0; k < in.K(); ++k) {
+      keys.trajectories[i].keys[k].index = r.index[i][k];
+      keys.trajectories[i].keys[k].probability = std::clamp(r.probability[i][k], 0.0, 1.0);
+    }
+  return keys;
 }
 
 }  // namespace ig::ground

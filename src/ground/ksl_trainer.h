@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "ground/baselines.h"
+#include "ground/keys_file.h"
 #include "ground/ksl_net.h"
 #include "ground/trajectory_features.h"
 
@@ -71,5 +73,22 @@ KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
 
 // Inference only: round(t̂) per trajectory and concept, mapped back.
 KslResult infer_ksl(KslNet& net, const TrajectoryFeatures& data);
+
+// The two KSL-Net grounding methods, as `ground` runs them.
+//   infoground    the full loss;
+//   ksl-vlm-only  without the information-boost term (λ_i = 0): the
+//                 paper's "Only-VLM" ablation.
+std::vector<std::string> ksl_method_names();
+bool is_ksl_method(const std::string& method);
+
+struct KslGroundOptions {
+  KslTrainOptions train;
+  double logit_scale = -1;  // τ for f^c; < 0: the scores file's own
+  LengthStrategy length = LengthStrategy::Interpolate;
+};
+
+// Builds the inputs, trains, and returns keys.json's content: the keys at
+// each trajectory's own length, every parameter, and training figures.
+Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGroundOptions& o);
 
 }  // namespace ig::ground
