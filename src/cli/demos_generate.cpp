@@ -19,7 +19,9 @@ void setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
   sub->add_option("--task", a->opt.task, "task name (PickCube, StackCube, ...)")->capture_default_str();
   sub->add_option("--num", a->opt.num, "successful episodes to keep")->required();
-  sub->add_option("--seed", a->opt.seed, "first seed; attempts use seed, seed+1, ...")->capture_default_str();
+  auto* seed = sub->add_option("--seed", a->opt.seed, "first seed; attempts use seed, seed+1, ...")->capture_default_str();
+  sub->add_option("--split", a->opt.split, "reset configurations of a split instead: seen, unseen, zero-shot (docs/splits.md)")
+      ->excludes(seed);
   sub->add_option("--out", a->opt.out_dir, "output directory (created if missing)")->required();
   sub->add_option("--render", a->render, "also store RES x RES frames (e.g. 128)");
   sub->add_option("--camera", a->camera, "camera for --render (base_camera, side_camera)")->capture_default_str();

@@ -39,6 +39,8 @@ void check_options(const GenerationOptions& opt) {
       fail("--style", "unknown style '" + opt.style + "' for " + opt.task + " (known: " + known + ")");
     }
   }
+  // Unknown split, or more demos than the split holds: one-line ig::Error.
+  if (!opt.split.empty()) make_split(opt.task, opt.split, opt.num);
   if (opt.out_dir.empty()) fail("--out", "output directory required");
   ensure_writable_dir(opt.out_dir);
 }
@@ -98,6 +100,10 @@ SeedSchedule seed_schedule(const GenerationOptions& opt) {
   SeedSchedule s;
   s.first_seed = opt.seed;
   s.styles = opt.style == "all" ? expert_styles(opt.task) : std::vector<std::string>{opt.style};
+  // The split's whole seed range, so failed attempts can move on to the next
+  // configuration; any prefix of it is the split's first configurations.
+  if (!opt.split.empty())
+    s.configs = make_split(opt.task, opt.split, split_seed_range(opt.task, opt.split).size).configs;
   return s;
 }
 
@@ -109,7 +115,8 @@ GenerationResult generate_demos(const GenerationOptions& opt) {
   res.h5_path = (fs::path(opt.out_dir) / (demo_dataset_name(opt.render.has_value()) + ".h5")).string();
   nlohmann::json info = env_info(opt.task);
   DemoWriter writer(res.h5_path, info);
-  const int64_t max_attempts = opt.num * opt.max_attempts_per_demo;
+  int64_t max_attempts = opt.num * opt.max_attempts_per_demo;
+  if (!schedule.configs.empty()) max_attempts = std::min<int64_t>(max_attempts, schedule.configs.size());
 
   AttemptQueue queue(4 * static_cast<int64_t>(opt.workers));
   std::vector<std::thread> workers;
@@ -118,7 +125,7 @@ GenerationResult generate_demos(const GenerationOptions& opt) {
       try {
         for (int64_t k; (k = queue.take()) >= 0 && k < max_attempts;) {
           const RenderOptions* ro = opt.render ? &*opt.render : nullptr;
-          queue.put(k, run_expert(opt.task, schedule.style_at(k), schedule.seed_at(k), nlohmann::json::object(), ro));
+          queue.put(k, run_expert(opt.task, schedule.style_at(k), schedule.seed_at(k), schedule.reset_kwargs_at(k), ro));
         }
       } catch (...) {
         queue.put_error(std::current_exception());
@@ -164,6 +171,7 @@ GenerationResult generate_demos(const GenerationOptions& opt) {
                                  {"num", opt.num},
                                  {"seed", opt.seed},
                                  {"style", opt.style},
+                                 {"split", opt.split.empty() ? nlohmann::json(nullptr) : nlohmann::json(opt.split)},
                                  {"seeds_tried", res.attempts},
                                  {"render", render},
                                  {"styles", styles}});

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/env.h"
+#include "sim/splits.h"
 
 namespace ig::sim {
 
@@ -23,8 +24,16 @@ namespace ig::sim {
 struct SeedSchedule {
   uint64_t first_seed = 0;
   std::vector<std::string> styles;  // cycled: attempt k uses styles[k % n]
+  // With a split (docs/splits.md): attempt k uses the split's k-th reset
+  // configuration (seed and reset_kwargs) instead of first_seed + k.
+  std::vector<ResetConfig> configs;
 
-  uint64_t seed_at(int64_t k) const { return first_seed + static_cast<uint64_t>(k); }
+  uint64_t seed_at(int64_t k) const {
+    return configs.empty() ? first_seed + static_cast<uint64_t>(k) : configs.at(static_cast<size_t>(k)).seed;
+  }
+  nlohmann::json reset_kwargs_at(int64_t k) const {
+    return configs.empty() ? nlohmann::json::object() : configs.at(static_cast<size_t>(k)).reset_kwargs;
+  }
   const std::string& style_at(int64_t k) const { return styles[static_cast<size_t>(k) % styles.size()]; }
 };
 
@@ -33,6 +42,7 @@ struct GenerationOptions {
   int64_t num = 0;
   uint64_t seed = 0;
   std::string style = "all";  // "all" cycles every style of the task's expert
+  std::string split;          // "" : seeds from `seed`; else a split name (seen, unseen, zero-shot)
   std::optional<RenderOptions> render;  // frames stored when set
   int workers = 1;
   std::string out_dir;
