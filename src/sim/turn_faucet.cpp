@@ -3,15 +3,22 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "sim/scene_mjcf.h"
 
 namespace ig::sim {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// "faucet_camera": a close view of the faucet from the side away from the
+// robot (pictures of the models; RenderOptions::camera).
+std::string close_camera_xml() {
+  return camera_xml({"faucet_camera", {TurnFaucet::kCenterX + 0.4, -0.4, 0.42}, {TurnFaucet::kCenterX, 0, 0.12}, 50});
 }
+}  // namespace
 
 TurnFaucet::TurnFaucet()
-    : MujocoEnv("TurnFaucet", faucet_mjcf(faucet_model(faucet_model_for_seed(0)), {0, 0, 0}, 0)) {
+    : MujocoEnv("TurnFaucet", faucet_mjcf(faucet_model(faucet_model_for_seed(0)), {0, 0, 0}, 0) + close_camera_xml()) {
   faucet_ = &faucet_model(faucet_model_for_seed(0));
   find_ids();
 }
@@ -35,9 +42,9 @@ void TurnFaucet::reset(uint64_t seed, const nlohmann::json& kw) {
   std::uniform_real_distribution<double> u(0, 1);
   // ManiSkill2: faucet xy ~ U(+-0.05), yaw ~ U(+-pi/12); the handle starts
   // at its lower limit.
-  const double x = -0.05 + 0.1 * u(rng), y = -0.05 + 0.1 * u(rng);
+  const double x = kCenterX - 0.05 + 0.1 * u(rng), y = -0.05 + 0.1 * u(rng);
   const double yaw = -kPi / 12 + kPi / 6 * u(rng);
-  rebuild(faucet_mjcf(*faucet_, {x, y, 0}, yaw));
+  rebuild(faucet_mjcf(*faucet_, {x, y, 0}, yaw) + close_camera_xml());
   find_ids();
   begin_reset(rng);
   data_->qpos[qadr_] = faucet_->q_min;

@@ -11,6 +11,7 @@
 // Each model has its own geometry, so reset() recompiles the scene
 // (MujocoEnv::rebuild). Replay: reset(seed, reset_kwargs) first, then
 // set_state; the episode's start values live in the task state.
+// Cameras: base_camera, side_camera, and faucet_camera (a close view).
 #include <array>
 
 #include "sim/faucet_models.h"
@@ -21,6 +22,10 @@ namespace ig::sim {
 class TurnFaucet : public MujocoEnv {
  public:
   static constexpr double kTargetFraction = 0.9;
+  // Faucet xy ~ U(+-0.05) around (kCenterX, 0): ManiSkill2 centres it at the
+  // origin; ours sit 0.1 m further out so that the tallest models clear the
+  // hand at its start pose (TCP about (0, 0, 0.16)).
+  static constexpr double kCenterX = 0.1;
 
   TurnFaucet();
   std::string task() const override { return "TurnFaucet"; }

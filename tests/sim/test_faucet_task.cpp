@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "core/error.h"
 #include "sim/expert.h"
+#include "sim/png_file.h"
 #include "sim/turn_faucet.h"
 
 using namespace ig::sim;
@@ -100,5 +102,26 @@ TEST(TurnFaucetTask, ExpertTurnsTheHandleThroughItsPhasesInEveryStyle) {
     const auto& c = ep.flags.at("is_contacted");
     const auto& s = ep.flags.at("success");
     EXPECT_LT(std::find(c.begin(), c.end(), 1) - c.begin(), std::find(s.begin(), s.end(), 1) - s.begin());
+  }
+}
+
+TEST(TurnFaucetTask, WritesAPictureOfEveryFaucetModel) {
+  // build/pictures/faucet_<id>.png (docs/pictures/ holds copies), from a
+  // camera close to the faucet so its geometry is visible.
+  const std::string dir = std::string(IG_BINARY_DIR) + "/pictures";
+  std::filesystem::create_directories(dir);
+  TurnFaucet env;
+  for (const auto& f : faucet_models()) {
+    env.reset(0, {{"model_id", f.id}});
+    const auto img = env.render({256, 256, "faucet_camera"});
+    ASSERT_EQ(img.shape, (std::vector<int64_t>{256, 256, 3}));
+    // The handle colour (blue for training, orange for zero-shot) is in view.
+    int handle_pixels = 0;
+    for (int64_t i = 0; i < 256 * 256; ++i) {
+      const uint8_t r = img.data[3 * i], g = img.data[3 * i + 1], b = img.data[3 * i + 2];
+      handle_pixels += f.zero_shot ? (r > 150 && g < 140 && b < 90) : (b > 120 && r < 90 && b > g + 30);
+    }
+    EXPECT_GT(handle_pixels, 30) << f.id;
+    write_png(dir + "/faucet_" + f.id + ".png", img);
   }
 }

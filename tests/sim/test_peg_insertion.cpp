@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "core/error.h"
 #include "sim/expert.h"
+#include "sim/png_file.h"
 #include "sim/peg_insertion.h"
 
 using namespace ig::sim;
@@ -136,5 +138,20 @@ TEST(PegInsertion, ExpertInsertsThePegThroughItsPhasesInEveryStyle) {
     EXPECT_LT(first("is_grasped"), first("pre_inserted"));
     EXPECT_LT(first("pre_inserted"), first("success"));
     EXPECT_TRUE(ep.flags.at("is_grasped").back());
+  }
+}
+
+TEST(PegInsertion, WritesScenePictures) {
+  const std::string dir = std::string(IG_BINARY_DIR) + "/pictures";
+  std::filesystem::create_directories(dir);
+  PegInsertionSide env;
+  env.reset(0);
+  for (const char* cam : {"base_camera", "side_camera"}) {
+    const auto img = env.render({256, 256, cam});
+    int red_head = 0;  // the peg's head half is red
+    for (int64_t i = 0; i < 256 * 256; ++i)
+      red_head += img.data[3 * i] > 150 && img.data[3 * i + 1] < 80 && img.data[3 * i + 2] < 80;
+    EXPECT_GT(red_head, 20) << cam;
+    write_png(dir + std::string("/peg_") + cam + ".png", img);
   }
 }
