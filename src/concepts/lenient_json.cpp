@@ -30,6 +30,29 @@ size_t first_key_like_line(const std::string& s) {
   return std::string::npos;
 }
 
+// A model that ignored the format and wrote a numbered list ("1. ...",
+// "2) ...", "**Step 3.** ...", "- 4. ...") said the same thing: the list as
+// {"1": "...", ...}, or "" if there is no such list.
+std::string numbered_list_as_json(const std::string& s) {
+  static const std::regex item(R"(^\s*(?:[-*]\s+)?(?:\*\*)?(?:step\s*)?(\d+)\s*[.)]\s*(?:\*\*)?\s+(\S.*?)\s*$)",
+                               std::regex::icase);
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  size_t pos = 0;
+  while (pos < s.size()) {
+    size_t eol = s.find('\n', pos);
+    if (eol == std::string::npos) eol = s.size();
+    const std::string line = s.substr(pos, eol - pos);
+    std::smatch m;
+    if (std::regex_match(line, m, item)) {
+      std::string text = m[2].str();
+      for (size_t b; (b = text.find("**")) != std::string::npos;) text.erase(b, 2);  // markdown bold
+      out[m[1].str()] = text;
+    }
+    pos = eol + 1;
+  }
+  return out.empty() ? "" : out.dump();
+}
+
 bool looks_like_json(const std::string& s) {
   return s.find_first_of("{[") != std::string::npos || first_key_like_line(s) != std::string::npos;
 }
@@ -255,11 +278,11 @@ class Repairer {
   bool at(Tok k) const { return peek().kind == k; }
 
   // A key: a string or number, or a few bare words (Step 1), then ':'.
-  bool key_ahead() const {
-    const Tok k = peek().kind;
-    if (k == Tok::String || k == Tok::Number) return peek(1).kind == Tok::Colon;
+  bool key_ahead(size_t from = 0) const {
+    const Tok k = peek(from).kind;
+    if (k == Tok::String || k == Tok::Number) return peek(from + 1).kind == Tok::Colon;
     if (k != Tok::Word) return false;
-    for (size_t a = 1; a < 6; ++a) {
+    for (size_t a = from + 1; a < from + 6; ++a) {
       const Token& t = peek(a);
       if (t.kind == Tok::Colon) return true;
       if ((t.kind != Tok::Word && t.kind != Tok::Number) || t.newline_before) return false;
@@ -341,6 +364,12 @@ class Repairer {
   }
 
   void value() {
+    // Real answers nest two or three levels; a runaway one must not overflow the stack.
+    if (++depth_ > 200) throw ReplyError("the reply's JSON is nested more than 200 levels deep");
+    struct Leave {
+      int& d;
+      ~Leave() { --d; }
+    } leave{depth_};
     const Token& t = peek();
     switch (t.kind) {
       case Tok::LBrace: ++p_; object(false); return;
@@ -348,22 +377,35 @@ class Repairer {
       case Tok::String:
       case Tok::Number:
       case Tok::Literal: out_ += t.text; ++p_; return;
-      case Tok::Word: {  // unquoted text: the words up to the next separator or line break
+      case Tok::Word: {  // unquoted text: the words up to the end of the line or the next member
         std::string raw = t.text;
         ++p_;
-        while ((at(Tok::Word) || at(Tok::Number) || at(Tok::Literal)) && !peek().newline_before) {
-          raw += " " + peek().text;
-          ++p_;
+        auto is_text = [&](size_t a) {
+          const Tok k = peek(a).kind;
+          return (k == Tok::Word || k == Tok::Number || k == Tok::Literal) && !peek(a).newline_before;
+        };
+        while (true) {
+          if (is_text(0)) {
+            raw += " " + peek().text;
+            ++p_;
+          } else if (at(Tok::Comma) && is_text(1) && !key_ahead(1)) {  // "lifted, holding the cube"
+            raw += ",";
+            ++p_;
+          } else {
+            break;
+          }
         }
         out_ += nlohmann::json(raw).dump();
         return;
       }
-      default: out_ += "null"; return;  // a key with no value: `"1": ,`
+      case Tok::Colon: ++p_; value(); return;  // a stray ':' (`[: "x"]`, `"1":: "x"`): skip it
+      default: out_ += "null"; return;        // a key with no value (`"1": ,`); the closer is the caller's
     }
   }
 
   std::vector<Token> t_;
   size_t p_ = 0;
+  int depth_ = 0;
   std::string out_;
 };
 
@@ -389,9 +431,10 @@ std::string extract_json_text(const std::string& completion) {
   const size_t bracket = s.find_first_of("{[");
   const size_t key_line = first_key_like_line(s);
   const size_t start = std::min(bracket, key_line);
-  if (start == std::string::npos)
-    throw ReplyError("the reply contains no JSON (it begins \"" + excerpt(completion) + "\")");
-  return s.substr(start);
+  if (start != std::string::npos) return s.substr(start);
+  const std::string listed = numbered_list_as_json(s);
+  if (!listed.empty()) return listed;
+  throw ReplyError("the reply contains no JSON (it begins \"" + excerpt(completion) + "\")");
 }
 
 std::string repair_json_text(const std::string& text) { return Repairer(Lexer(text).run()).run(); }

@@ -26,8 +26,9 @@ class ReplyError : public std::runtime_error {
 // Step 1: the part of the completion that holds the JSON. Drops <think>
 // blocks, prefers the first ``` fenced block that looks like JSON, then cuts
 // from the first '{' or '[' (or, without brackets, the first line that looks
-// like a numbered key such as `'Step 1':` or `1:`). Throws ReplyError when
-// nothing JSON-like is present.
+// like a numbered key such as `'Step 1':` or `1:`). A reply that is only a
+// numbered list ("1. ...", "2) ...") comes back as {"1": "...", ...}.
+// Throws ReplyError when nothing JSON-like is present.
 std::string extract_json_text(const std::string& completion);
 
 // Step 2: rewrites the extracted text as strict JSON text (see the header

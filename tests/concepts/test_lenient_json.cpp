@@ -3,6 +3,8 @@
 // replies from appendix A.9.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "concepts/lenient_json.h"
 
 using ig::parse_lenient_json;
@@ -201,4 +203,52 @@ TEST(LenientJson, RepairedTextIsStrictJson) {
   // The repair step's output is what nlohmann-json then parses.
   EXPECT_EQ(ig::repair_json_text("{'a': 'x', b: [1, 2,], }"), R"({"a":"x","b":[1,2]})");
   EXPECT_EQ(ig::repair_json_text("'Step 1': 'one'\n'Step 2': 'two'\nThanks!"), R"({"Step 1":"one","Step 2":"two"})");
+}
+
+TEST(LenientJson, NumberedListInsteadOfJson) {
+  const ojson j = parse_lenient_json(
+      "Here is the plan:\n\n1. Gripper open above the cube.\n2) Cube held, fingers closed.\n"
+      "**Step 3.** Cube resting on the **green** target.\n\nGood luck!");
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j["1"], "Gripper open above the cube.");
+  EXPECT_EQ(j["2"], "Cube held, fingers closed.");
+  EXPECT_EQ(j["3"], "Cube resting on the green target.");
+}
+
+TEST(LenientJson, UnquotedValuesKeepTheirCommas) {
+  const ojson j = parse_lenient_json("Step 1: Robotic arm lifted, holding the cube.\nStep 2: Cube above goal, still held\n");
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j["Step 1"], "Robotic arm lifted, holding the cube.");
+  EXPECT_EQ(j["Step 2"], "Cube above goal, still held");
+  // ...but a comma before the next key still separates members.
+  const ojson k = parse_lenient_json("{a: cube held, b: cube lifted}");
+  EXPECT_EQ(k["a"], "cube held");
+  EXPECT_EQ(k["b"], "cube lifted");
+}
+
+TEST(LenientJson, ArbitraryTextEitherParsesOrIsAReplyError) {
+  // Seeded random mixes of JSON punctuation, quotes, words and line breaks:
+  // the parser must never crash, hang or throw anything but ReplyError.
+  const std::vector<std::string> pieces = {"{", "}", "[", "]", ":", ",", "'", "\"", "\\", "```", "```json\n", "\n",
+                                           " ", "Step", "1", "2", "arm's", "cube", "//", "/*", "*/", "#", "True",
+                                           "\u201C", "\u2019", "</think>", "-", "1.", "**", "\t"};
+  std::mt19937 rng(12345);
+  int parsed = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::string text;
+    const int n = 1 + static_cast<int>(rng() % 60);
+    for (int i = 0; i < n; ++i) text += pieces[rng() % pieces.size()];
+    try {
+      parse_lenient_json(text);
+      ++parsed;
+    } catch (const ReplyError&) {
+    }
+  }
+  EXPECT_GT(parsed, 1000);  // and a good share of them are usable
+}
+
+TEST(LenientJson, RunawayNestingIsAReplyError) {
+  EXPECT_THROW(parse_lenient_json(std::string(100000, '[')), ReplyError);
+  EXPECT_THROW(parse_lenient_json("[" + std::string(100000, ':')), ReplyError);
+  EXPECT_EQ(parse_lenient_json(std::string(50, '[')).dump(), std::string(50, '[') + std::string(50, ']'));
 }
