@@ -8,6 +8,7 @@
 #include "concepts/llm_concepts.h"
 #include "concepts/self_consistency.h"
 #include "core/error.h"
+#include "core/progress.h"
 #include "fake_chat_server.h"
 
 using namespace ig::test;
@@ -75,6 +76,9 @@ ig::LlmConceptRequest request(int K, int M, int samples) {
   r.seed = 100;
   return r;
 }
+
+// The procedure's progress line is for terminals, not test logs.
+[[maybe_unused]] const bool kQuiet = (ig::Progress::set_quiet(true), true);
 
 std::string error_of(const std::function<void()>& f) {
   try {
