@@ -22,12 +22,16 @@ int MujocoEnv::state_dim() const {
 void MujocoEnv::forward() {
   mjModel* m = model_.get();
   mjData* d = data_.get();
+  // mj_fwdConstraint overwrites qacc_warmstart with its solution; keep the
+  // stored one so forward() leaves the state (and hence replay) untouched.
+  std::vector<mjtNum> warm(d->qacc_warmstart, d->qacc_warmstart + m->nv);
   mj_fwdPosition(m, d);
   mj_fwdVelocity(m, d);
   robot_->compensate_gravity(m, d);
   mj_fwdActuation(m, d);
   mj_fwdAcceleration(m, d);
   mj_fwdConstraint(m, d);
+  std::copy(warm.begin(), warm.end(), d->qacc_warmstart);
 }
 
 std::vector<float> MujocoEnv::step(const float* action) {

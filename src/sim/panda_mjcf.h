@@ -27,14 +27,15 @@ constexpr double kFingerMax = 0.04;  // each finger slides 0..0.04 m
 constexpr double kTcpOffset = 0.1034;
 
 // PD gains of the pd_joint_delta_pos arm servo, per joint: critically
-// damped with a natural frequency of ~100 rad/s for the joint's inertia at
+// damped with a natural frequency of ~150 rad/s for the joint's inertia at
 // the rest pose (diag of the mass matrix incl. armature: 2.0, 2.4, 1.5, 1.1,
 // 0.077, 0.105, 0.057 kg m^2), so a commanded delta settles within one 50 ms
-// control step (e^-5 residual) wherever the torque limits allow; large
+// control step (residual (1 + 7.5) e^-7.5 < 1%) wherever the torque limits
+// allow; large
 // deltas of the heavy joints are torque-limited (docs/sim.md reports the
 // tracking error).
-constexpr std::array<double, kArmDof> kArmKp = {20000, 24000, 15000, 11000, 770, 1050, 570};
-constexpr std::array<double, kArmDof> kArmKd = {400, 480, 300, 220, 15.4, 21, 11.4};
+constexpr std::array<double, kArmDof> kArmKp = {45000, 53600, 33800, 24400, 1740, 2360, 1280};
+constexpr std::array<double, kArmDof> kArmKd = {600, 714, 451, 325, 23.2, 31.5, 17.1};
 // The finger servo: ManiSkill2's gripper drive (stiffness 1e3, damping 1e2,
 // force limit 100 N).
 constexpr double kFingerKp = 1000, kFingerKd = 100, kFingerForce = 100;  // ManiSkill2's gripper drive

@@ -31,11 +31,13 @@ std::string scene_xml(const std::string& model_name, const std::string& task_bod
   // 500 Hz physics. The implicit integrator keeps the stiff PD servos
   // stable; elliptic friction cones with a high impratio keep grasped
   // objects from creeping out of the pads.
+  // No multisampling offscreen: it doubles the software-rendering cost of
+  // a 128x128 frame for little visible gain.
   s << "<mujoco model=\"" << model_name << "\">\n"
     << "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
     << "<option timestep=\"0.002\" integrator=\"implicit\" cone=\"elliptic\" impratio=\"10\"/>\n"
     << "<size nconmax=\"200\" njmax=\"600\"/>\n"
-    << "<visual><global offwidth=\"128\" offheight=\"128\"/><quality offsamples=\"4\"/>"
+    << "<visual><global offwidth=\"128\" offheight=\"128\"/><quality offsamples=\"0\"/>"
     << "<headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.5 0.5 0.5\"/></visual>\n"
     << "<asset>\n"
     << " <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.55 0.5 0.45\" rgb2=\"0.45 0.4 0.35\" "
