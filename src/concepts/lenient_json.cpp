@@ -142,18 +142,20 @@ class Lexer {
       case ']': ++i_; return {Tok::RBracket, "]"};
       case ':': ++i_; return {Tok::Colon, ":"};
       case ',': ++i_; return {Tok::Comma, ","};
-      case '"': return quoted(1, "\"", false);
-      case '\'': return quoted(1, "'", true);
+      case '"': return quoted(1, "\"");
+      case '\'': return quoted(1, "'");
       default: break;
     }
-    if (starts("\u201C", i_)) return quoted(3, "\u201D", false);  // “typographic”
-    if (starts("\u2018", i_)) return quoted(3, "\u2019", true);   // ‘typographic’
+    if (starts("\u201C", i_)) return quoted(3, "\u201D");  // “typographic”
+    if (starts("\u2018", i_)) return quoted(3, "\u2019");  // ‘typographic’
     return word();
   }
 
-  // Where a ' (or ’) may end a string: what follows is the next separator,
-  // the end, or (after a line break) the next quoted item with its comma
-  // missing. So "arm's" inside 'Robotic arm's gripper' does not end it.
+  // Where a quote may end a string: what follows is the next separator, the
+  // end, or (after a line break) the next quoted item with its comma
+  // missing. So "arm's" inside 'Robotic arm's gripper' does not end it, nor
+  // do the inner quotes of "The "red" cube". In valid JSON every closing
+  // quote is followed by a separator, so valid JSON reads as it should.
   bool closes_here(size_t after) const {
     size_t j = after;
     bool nl = false;
@@ -164,10 +166,9 @@ class Lexer {
     return nl && (c == '"' || c == '\'');
   }
 
-  // A string opened by `open_len` bytes and closed by `close`; re-emitted as
-  // a JSON string literal. `smart`: the closing quote is also an apostrophe,
-  // so only one that closes_here() ends the string.
-  Token quoted(size_t open_len, const std::string& close, bool smart) {
+  // A string opened by `open_len` bytes and closed by `close` where
+  // closes_here(); re-emitted as a JSON string literal.
+  Token quoted(size_t open_len, const std::string& close) {
     const size_t start = i_ + open_len;
     size_t end = std::string::npos;  // offset of the closing quote
     for (size_t j = start; j < s_.size(); ++j) {
@@ -175,12 +176,12 @@ class Lexer {
         ++j;
         continue;
       }
-      if (s_.compare(j, close.size(), close) == 0 && (!smart || closes_here(j + close.size()))) {
+      if (s_.compare(j, close.size(), close) == 0 && closes_here(j + close.size())) {
         end = j;
         break;
       }
     }
-    if (end == std::string::npos && smart) {
+    if (end == std::string::npos) {
       // No quote is followed by a separator: take the first one not inside a
       // word (the model wrote something odd after the string).
       for (size_t j = start; j < s_.size(); ++j) {

@@ -252,3 +252,12 @@ TEST(LenientJson, RunawayNestingIsAReplyError) {
   EXPECT_THROW(parse_lenient_json("[" + std::string(100000, ':')), ReplyError);
   EXPECT_EQ(parse_lenient_json(std::string(50, '[')).dump(), std::string(50, '[') + std::string(50, ']'));
 }
+
+TEST(LenientJson, UnescapedInnerDoubleQuotes) {
+  const ojson j = parse_lenient_json(R"({"1": "The "red" cube sits on the "green" one.", "2": "Done."})");
+  EXPECT_EQ(j["1"], "The \"red\" cube sits on the \"green\" one.");
+  EXPECT_EQ(j["2"], "Done.");
+  // Valid JSON with escaped quotes and separators inside strings reads exactly as JSON.
+  const std::string valid = R"({"a": "x, \"y\": z", "b": ["}", "]", ":", ","], "c": "it's"})";
+  EXPECT_EQ(parse_lenient_json(valid), ojson::parse(valid));
+}
