@@ -31,7 +31,7 @@ void setup(CLI::App& app) {
   sub->add_option("--task", a->request.task, "task name recorded in the spec, e.g. StackCube");
   sub->add_option("--samples", a->request.samples, "answers drawn for self-consistency")->capture_default_str();
   sub->add_option("--temperature", a->request.temperature, "sampling temperature")->capture_default_str();
-  sub->add_option("--max-tokens", a->request.max_tokens, "max_tokens per answer")->capture_default_str();
+  sub->add_option("--max-tokens", a->request.max_tokens, "max_tokens per answer (0: not sent, the server's default)")->capture_default_str();
   sub->add_option("--seed", a->request.seed, "sampling seed (request r sends seed + r)")->capture_default_str();
   sub->add_option("--timeout", a->endpoint.timeout_s, "seconds to wait for a connection or the next response byte")
       ->capture_default_str();

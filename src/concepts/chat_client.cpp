@@ -89,7 +89,8 @@ std::string ChatClient::redact(std::string text) const {
 }
 
 std::vector<std::string> ChatClient::complete(const std::vector<ChatMessage>& messages, const ChatOptions& opt) {
-  json body = {{"model", ep_.model}, {"temperature", opt.temperature}, {"max_tokens", opt.max_tokens}, {"stream", false}};
+  json body = {{"model", ep_.model}, {"temperature", opt.temperature}, {"stream", false}};
+  if (opt.max_tokens > 0) body["max_tokens"] = opt.max_tokens;  // 0: the server's default (models that reject the field)
   body["messages"] = json::array();
   for (const auto& m : messages) body["messages"].push_back({{"role", m.role}, {"content", m.content}});
   if (opt.n > 1) body["n"] = opt.n;  // omitted at 1: some servers reject the field

@@ -36,7 +36,7 @@ struct LlmEndpoint {
 struct ChatOptions {
   double temperature = 0.7;
   int n = 1;  // choices asked for in one request (servers may return fewer)
-  int max_tokens = 2048;
+  int max_tokens = 2048;  // <= 0: not sent
   std::optional<int64_t> seed;  // sent when set; servers that honour it sample reproducibly
 };
 

@@ -85,6 +85,16 @@ TEST_F(ChatClientTest, OmitsNAtOneAndAuthorizationWithoutKey) {
   EXPECT_EQ(seen[0].authorization, "");
   EXPECT_FALSE(seen[0].body.contains("n"));
   EXPECT_FALSE(seen[0].body.contains("seed"));
+  EXPECT_EQ(seen[0].body["max_tokens"], 2048);
+}
+
+TEST_F(ChatClientTest, MaxTokensZeroLeavesTheFieldOut) {
+  FakeChatServer server({completion({"hi"})});
+  ChatClient client(endpoint(server.url()));
+  ChatOptions o;
+  o.max_tokens = 0;
+  client.complete(kHello, o);
+  EXPECT_FALSE(server.requests()[0].body.contains("max_tokens"));
 }
 
 TEST_F(ChatClientTest, FullEndpointUrlIsUsedAsGiven) {
