@@ -1,12 +1,17 @@
 #include "sim/mujoco_model.h"
 
 #include <cstring>
+#include <mutex>
 
 #include "core/error.h"
 
 namespace ig::sim {
 
 ModelPtr load_model_from_xml(const std::string& xml, const std::string& name) {
+  // MuJoCo's XML compiler keeps global parser state; Envs are built from
+  // several threads at once (parallel demo generation), so serialise it.
+  static std::mutex compile_mutex;
+  std::lock_guard<std::mutex> lock(compile_mutex);
   // mjVFS is large (fixed-size tables); keep it off the stack.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

@@ -4,11 +4,21 @@
 
 #include <algorithm>
 #include <cstring>
+#include <mutex>
 #include <vector>
 
 #include "core/error.h"
 
 namespace ig::sim {
+
+namespace {
+// mjr_makeContext loads OpenGL entry points into process-wide tables;
+// contexts made on several threads at once are serialised.
+std::mutex& gl_setup_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
 
 struct OffscreenRenderer::Gl {
   OSMesaContext ctx = nullptr;
@@ -25,6 +35,7 @@ struct OffscreenRenderer::Gl {
 OffscreenRenderer::OffscreenRenderer() : gl_(new Gl) {}
 
 OffscreenRenderer::~OffscreenRenderer() {
+  std::lock_guard<std::mutex> lock(gl_setup_mutex());
   if (gl_->made) {
     OSMesaMakeCurrent(gl_->ctx, gl_->buffer.data(), GL_UNSIGNED_BYTE, gl_->buf_w, gl_->buf_h);
     mjr_freeContext(&gl_->con);
@@ -35,6 +46,7 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::ensure_context(mjModel* m, int width, int height) {
+  std::lock_guard<std::mutex> lock(gl_setup_mutex());
   if (!gl_->ctx) {
     gl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
     if (!gl_->ctx) fail("render", "osmesa", "OSMesaCreateContextExt failed (no software OpenGL)");

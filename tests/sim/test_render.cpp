@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <thread>
 
 #include "core/error.h"
 #include "sim/env.h"
@@ -63,6 +64,24 @@ TEST(Render, SideCameraAndOtherResolutions) {
   ASSERT_EQ(small.shape, (std::vector<int64_t>{64, 64, 3}));
   EXPECT_THROW(env.render({64, 64, "top_camera"}), ig::Error);
   EXPECT_THROW(env.render({0, 64, "base_camera"}), ig::Error);
+}
+
+// One context per Env: Envs on different threads render the same scene
+// to the same pixels as one thread alone.
+TEST(Render, EnvsOnSeveralThreadsRenderIndependently) {
+  ig::sim::PickCube ref;
+  ref.reset(4);
+  const auto want = ref.render();
+  std::vector<ig::Array<uint8_t>> got(3);
+  std::vector<std::thread> pool;
+  for (int k = 0; k < 3; ++k)
+    pool.emplace_back([&got, k] {
+      ig::sim::PickCube env;
+      env.reset(4);
+      for (int i = 0; i < 3; ++i) got[k] = env.render();
+    });
+  for (auto& t : pool) t.join();
+  for (const auto& g : got) EXPECT_EQ(diff_pixels(want, g), 0);
 }
 
 TEST(Render, WritesScenePictures) {
