@@ -1,6 +1,9 @@
 // Splits: named, reproducible, disjoint lists of reset configurations.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <functional>
 #include <set>
 
@@ -8,8 +11,12 @@
 #include "sim/faucet_models.h"
 #include "sim/peg_geometry.h"
 #include "sim/splits.h"
+#include "core/progress.h"
+#include "data/demo_file.h"
+#include "sim/demo_generation.h"
 
 using namespace ig::sim;
+namespace fs = std::filesystem;
 
 namespace {
 std::string error_of(const std::function<void()>& f) {
@@ -114,4 +121,39 @@ TEST(Splits, BadNamesAndCountsAreOneLineErrors) {
             std::string::npos);
   EXPECT_NE(error_of([] { make_split("PickCube", "unseen", 0); }).find("split: count: 0"), std::string::npos);
   EXPECT_NE(error_of([] { make_split("PickCube", "unseen", 1001); }).find("holds 1..1000"), std::string::npos);
+}
+
+// `demos generate --split NAME` goes through generate_demos: real episodes
+// on the split's configurations, recorded in the demo file.
+TEST(Splits, GenerateDemosRunsTheSplitsConfigurations) {
+  const fs::path dir = fs::temp_directory_path() / ("ig_splits_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  GenerationOptions opt;
+  opt.task = "PegInsertionSide";
+  opt.split = "unseen";
+  opt.num = 2;
+  opt.style = "direct";
+  opt.out_dir = dir.string();
+  ig::Progress::set_quiet(true);
+  const auto res = generate_demos(opt);
+  ig::DemoReader reader(res.h5_path);
+  ASSERT_EQ(reader.size(), 2);
+  const auto split = make_split("PegInsertionSide", "unseen", 10);
+  size_t next = 0;  // kept episodes follow the split's order (failures skipped)
+  for (int64_t i = 0; i < reader.size(); ++i) {
+    const auto ep = reader.read(i);
+    while (next < split.configs.size() && split.configs[next].seed != static_cast<uint64_t>(ep.episode_seed)) ++next;
+    ASSERT_LT(next, split.configs.size()) << "episode seed " << ep.episode_seed << " is not in the split";
+    EXPECT_EQ(ep.reset_kwargs.at("peg_half_length"), split.configs[next].reset_kwargs.at("peg_half_length"));
+    EXPECT_EQ(ep.reset_kwargs.at("peg_radius"), split.configs[next].reset_kwargs.at("peg_radius"));
+    // The observation's peg half-size is the split's size, not a training draw.
+    EXPECT_FLOAT_EQ(ep.obs.at(0, 39), static_cast<float>(split.configs[next].reset_kwargs.at("peg_half_length").get<double>()));
+  }
+  EXPECT_EQ(reader.meta().at("generation").at("split"), "unseen");
+  // Unknown split names fail before any work, leaving no file.
+  opt.split = "zero-shot";
+  opt.out_dir = (dir / "bad").string();
+  EXPECT_THROW(generate_demos(opt), ig::Error);
+  EXPECT_FALSE(fs::exists(dir / "bad" / fs::path(res.h5_path).filename()));
+  fs::remove_all(dir);
 }
