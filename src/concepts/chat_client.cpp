@@ -93,7 +93,7 @@ std::vector<std::string> ChatClient::complete(const std::vector<ChatMessage>& me
   if (opt.max_tokens > 0) body["max_tokens"] = opt.max_tokens;  // 0: the server's default (models that reject the field)
   body["messages"] = json::array();
   for (const auto& m : messages) body["messages"].push_back({{"role", m.role}, {"content", m.content}});
-  if (opt.n > 1) body["n"] = opt.n;  // omitted at 1: some servers reject the field
+  if (opt.n > 1) body["n"] = opt.n;  // omitted at 1: servers without it see a plain request
   if (opt.seed) body["seed"] = *opt.seed;
   const std::string payload = body.dump();
 
