@@ -29,6 +29,8 @@ void run(const EvalArgs& a) {
   std::vector<std::string> events;
   for (const auto& c : spec.concepts) events.push_back(c.event);
   const ig::DemoReader demos(a.demos);
+  if (spec.task != demos.task())
+    ig::fail(concepts, "task", "is '" + spec.task + "', the demo file " + a.demos + " is " + demos.task());
   if (demos.size() != keys.N())
     ig::fail(a.keys, "trajectories",
              "has " + std::to_string(keys.N()) + " trajectories, the demo file " + a.demos + " has " +

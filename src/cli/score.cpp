@@ -50,6 +50,8 @@ void run(const ScoreArgs& a) {
   const ig::ConceptSpec spec = ig::read_concept_spec(a.concepts);
   const ig::DemoReader demos(a.demos);
   if (demos.size() == 0) ig::fail(a.demos, "episodes", "the demo file has no episodes");
+  if (spec.task != demos.task())
+    ig::fail(a.concepts, "task", "is '" + spec.task + "', the demo file " + a.demos + " is " + demos.task());
   if (a.vlm == "synthetic")
     for (int k = 0; k < spec.K(); ++k)
       if (spec.concepts[k].event.empty())

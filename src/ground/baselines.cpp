@@ -21,6 +21,8 @@ GroundingInput load_grounding_input(const std::string& demos_path, const std::st
   DemoReader demos(demos_path);
   if (demos.size() == 0) fail(demos_path, "episodes", "the demo file has no episodes");
   in.task = demos.task();
+  if (in.spec.task != in.task)
+    fail(concepts_path, "task", "is '" + in.spec.task + "', the demo file " + demos_path + " is " + in.task);
   in.phase_names = expert_phase_names(demos.env_info(), demos_path);
   Progress prog("reading demos", demos.size(), "ep");
   for (int64_t i = 0; i < demos.size(); ++i) {
@@ -28,6 +30,11 @@ GroundingInput load_grounding_input(const std::string& demos_path, const std::st
     prog.advance();
   }
   prog.finish();
+  for (int64_t i = 0; i < in.N(); ++i)
+    if (in.spec.K() > in.episodes[i].length() + 1)
+      fail(demos_path, "episode " + std::to_string(in.episodes[i].episode_id),
+           "has " + std::to_string(in.episodes[i].length() + 1) + " observations, fewer than the K = " +
+               std::to_string(in.spec.K()) + " key states of " + concepts_path);
   if (!scores_path.empty()) {
     in.scores = read_scores(scores_path);
     std::vector<int64_t> lengths;

@@ -276,4 +276,42 @@ TEST(Baselines, LoadGroundingInputFromFiles) {
   ig::write_concept_spec(d / "c4.json", spec_with(4, 3));
   const std::string e = error_of([&] { ig::load_grounding_input(d / "demos.h5", d / "c4.json", d / "s.h5"); });
   EXPECT_NE(e.find("s.h5: scores: dimension K"), std::string::npos) << e;
+  // another task's spec with the same K and M is still refused
+  ig::ConceptSpec stack = spec;
+  stack.task = "StackCube";
+  ig::write_concept_spec(d / "stack.json", stack);
+  const std::string e2 = error_of([&] { ig::load_grounding_input(d / "demos.h5", d / "stack.json", d / "s.h5"); });
+  EXPECT_NE(e2.find("stack.json: task: is 'StackCube', the demo file"), std::string::npos) << e2;
+}
+
+TEST(Baselines, LoadGroundingInputRejectsKLargerThanT) {
+  ig::toy::Scratch d("load_short");
+  {
+    ig::DemoWriter w(d / "short.h5", ig::toy::env_info());
+    ig::Episode ep = ig::toy::toy_episode(0).ep;
+    ep.actions = ig::Array<float>({3, 8}, 1.f);
+    ep.obs = ig::Array<float>({4, 51}, 0.f);
+    ep.env_states = ig::Array<float>({4, 4}, 0.f);
+    ep.success = {0, 0, 1};
+    ep.rewards.clear();
+    ep.phase = {0, 1, 2};
+    ep.flags = {{"is_grasped", {0, 1, 1}}, {"success", {0, 0, 1}}};
+    ep.info = {{"success", true}, {"elapsed_steps", 3}};
+    w.append(ep);
+    w.commit();
+  }
+  ig::write_concept_spec(d / "c.json", spec_with(5));
+  const std::string e = error_of([&] { ig::load_grounding_input(d / "short.h5", d / "c.json", ""); });
+  EXPECT_NE(e.find("has 4 observations, fewer than the K = 5 key states"), std::string::npos) << e;
+}
+
+TEST(Baselines, LoadGroundingInputRejectsAnEmptyDemoFile) {
+  ig::toy::Scratch d("load_empty");
+  ig::write_concept_spec(d / "c.json", spec_with(5));
+  const std::string e = error_of([&] {
+    ig::DemoWriter w(d / "empty.h5", ig::toy::env_info());
+    w.commit();
+    ig::load_grounding_input(d / "empty.h5", d / "c.json", "");
+  });
+  EXPECT_TRUE(e.find("no episodes") != std::string::npos || e.find("empty") != std::string::npos) << e;
 }
