@@ -8,11 +8,11 @@
 #include "core/version.h"
 
 namespace {
-struct Run {
+struct ProgRun {
   int code;
   std::string out;  // stdout + stderr
 };
-Run run(const std::string& args) {
+ProgRun run(const std::string& args) {
   const std::string cmd = std::string(IG_PROGRAM) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
@@ -25,19 +25,19 @@ Run run(const std::string& args) {
 }  // namespace
 
 TEST(Program, VersionPrintsTheVersion) {
-  const Run r = run("--version");
+  const ProgRun r = run("--version");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find(INFOGROUND_VERSION), std::string::npos) << r.out;
 }
 
 TEST(Program, HelpListsTheStages) {
-  const Run r = run("--help");
+  const ProgRun r = run("--help");
   EXPECT_EQ(r.code, 0);
   for (const char* cmd : {"demos", "score", "ground", "ground-eval"})
     EXPECT_NE(r.out.find(cmd), std::string::npos) << "help lacks " << cmd << ":\n" << r.out;
 }
 
 TEST(Program, UnknownSubcommandIsANonZeroExit) {
-  const Run r = run("no-such-command");
+  const ProgRun r = run("no-such-command");
   EXPECT_NE(r.code, 0);
 }
