@@ -6,6 +6,7 @@
 // Env: BENCH_DEMOS_NUM (default 6) demos per configuration.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +16,9 @@
 #include "core/runtime.h"
 #include "data/demo_file.h"
 #include "data/demo_summary.h"
+#include "data/h5_io.h"
+#include "data/h5_lock.h"
+#include "sim/expert.h"
 #include "sim/demo_generation.h"
 
 namespace fs = std::filesystem;
@@ -83,6 +87,49 @@ int main() {
     for (const auto& [name, st] : r.res.styles)
       std::printf("| %s | %s | %lld | %lld | %.1f%% |\n", r.task.c_str(), name.c_str(), static_cast<long long>(st.tried),
                   static_cast<long long>(st.succeeded), 100.0 * st.rate());
+  }
+
+  // Why deflate level 4 for frames: bytes per frame and write/read speed of
+  // one rendered episode's frames, chunked one frame per chunk as
+  // DemoWriter stores them, at several levels, side by side.
+  const ig::sim::RenderOptions ro{128, 128, "base_camera"};
+  const ig::sim::ExpertRun run = ig::sim::run_expert("PickCube", ig::sim::expert_styles("PickCube").front(), 0,
+                                                     nlohmann::json::object(), &ro);
+  const ig::Array<uint8_t>& frames = run.episode.frames;
+  const int64_t nf = frames.dim(0);
+  std::printf("\nFrame compression, one PickCube episode (%lld frames of 128x128x3, one frame per chunk):\n\n",
+              static_cast<long long>(nf));
+  std::printf("| deflate level | bytes/frame | ratio to raw | write frames/s | read frames/s |\n| --- | --- | --- | --- | --- |\n");
+  fs::create_directories(root);
+  for (int level : {0, 1, 4, 6, 9}) {
+    const std::string path = (root / ("frames_" + std::to_string(level) + ".h5")).string();
+    auto lock = ig::h5_lock();
+    const int reps = 3;
+    double write_s = 0, read_s = 0;
+    int64_t bytes = 0;
+    for (int rep = 0; rep < reps; ++rep) {
+      auto t0 = std::chrono::steady_clock::now();
+      {
+        ig::h5::Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+        const auto& sh = frames.shape;
+        ig::h5::write_dataset(f.get(), "frames", H5T_NATIVE_UINT8, H5T_STD_U8LE, sh, frames.data.data(), path,
+                              {{1, sh[1], sh[2], sh[3]}, level});
+        ig::h5::Handle d(H5Dopen2(f.get(), "frames", H5P_DEFAULT));
+        bytes = ig::h5::storage_bytes(d.get());
+      }
+      auto t1 = std::chrono::steady_clock::now();
+      {
+        ig::h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+        ig::Array<uint8_t> back = ig::h5::read_uint8(f.get(), "frames", path, "");
+        if (back.data != frames.data) std::printf("(read back differs at level %d)\n", level);
+      }
+      auto t2 = std::chrono::steady_clock::now();
+      write_s += std::chrono::duration<double>(t1 - t0).count();
+      read_s += std::chrono::duration<double>(t2 - t1).count();
+    }
+    const double per = static_cast<double>(bytes) / static_cast<double>(nf);
+    std::printf("| %d%s | %.0f | %.3f | %.0f | %.0f |\n", level, level == 4 ? " (DemoWriter)" : "", per,
+                per / (128.0 * 128 * 3), reps * nf / write_s, reps * nf / read_s);
   }
   fs::remove_all(root);
   return 0;
