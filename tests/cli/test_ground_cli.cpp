@@ -1,0 +1,129 @@
+// `infoground ground`, run as the real program on small toy demos with
+// synthetic scores: KSL-Net methods and a baseline write a valid keys.json
+// that ground-eval reads; runs are deterministic for a seed; every bad input
+// gives exit code 1, one line on stderr, and no keys file.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../vlm/toy_demos.h"
+#include "ground/keys_file.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+class GroundCli : public ::testing::Test {
+ protected:
+  static inline fs::path dir;
+  static void SetUpTestSuite() {
+    dir = fs::path(IG_BINARY_DIR) / "test_tmp" / ("ground_cli_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    ig::toy::write_toy_demos((dir / "demos.h5").string(), 12);
+    ig::toy::write_toy_demos((dir / "other.h5").string(), 10);
+    ASSERT_EQ(run("score --vlm synthetic --preset low --seed 0 --demos " + p("demos.h5") + " --concepts " +
+                  concepts() + " --out " + p("scores.h5"))
+                  .code,
+              0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir); }
+  static std::string p(const std::string& f) { return (dir / f).string(); }
+  static std::string concepts() { return std::string(IG_SOURCE_DIR) + "/concepts/PickCube.json"; }
+  static CliRun run(const std::string& args) {
+    const std::string out = p(".stdout"), err = p(".stderr");
+    const std::string cmd = std::string(IG_PROGRAM) + " --quiet --threads 1 " + args + " >" + out + " 2>" + err;
+    const int status = std::system(cmd.c_str());
+    CliRun r{WEXITSTATUS(status), slurp(out), slurp(err)};
+    fs::remove(out), fs::remove(err);
+    return r;
+  }
+  static std::string ground(const std::string& extra) {
+    return "ground --demos " + p("demos.h5") + " --concepts " + concepts() + " --scores " + p("scores.h5") + " " +
+           extra;
+  }
+  // Exit 1, one line naming `needle`, no keys file.
+  static void expect_error(const std::string& args, const std::string& needle) {
+    fs::remove(p("bad.json"));
+    const CliRun r = run(args + " --out " + p("bad.json"));
+    EXPECT_EQ(r.code, 1) << args;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(p("bad.json"))) << args;
+  }
+};
+
+}  // namespace
+
+TEST_F(GroundCli, InfogroundWritesKeysThatGroundEvalReads) {
+  const CliRun r = run(ground("--method infoground --epochs 4 --batch 4 --out " + p("keys.json")));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("infoground: 12 trajectories x 5 concepts"), std::string::npos) << r.out;
+  const ig::Keys k = ig::read_keys(p("keys.json"));
+  EXPECT_EQ(k.method, "infoground");
+  EXPECT_EQ(k.N(), 12);
+  EXPECT_EQ(k.K(), 5);
+  EXPECT_EQ(k.parameters["seed"], 0);
+  EXPECT_EQ(k.parameters["epochs"], 4);
+  EXPECT_EQ(k.parameters["length"], "interpolate");
+  EXPECT_GT(k.parameters["lambda_info"].get<double>(), 0.0);
+  EXPECT_TRUE(k.parameters.contains("training"));
+  const CliRun e = run("ground-eval --keys " + p("keys.json") + " --demos " + p("demos.h5"));
+  EXPECT_EQ(e.code, 0) << e.err;
+}
+
+TEST_F(GroundCli, DeterministicForASeed) {
+  const std::string args = "--method infoground --epochs 3 --batch 4 --seed 5 --out ";
+  ASSERT_EQ(run(ground(args + p("a.json"))).code, 0);
+  ASSERT_EQ(run(ground(args + p("b.json"))).code, 0);
+  const auto a = ig::to_json(ig::read_keys(p("a.json"))), b = ig::to_json(ig::read_keys(p("b.json")));
+  EXPECT_EQ(a["trajectories"], b["trajectories"]);
+  EXPECT_EQ(a["parameters"]["training"]["final_loss"], b["parameters"]["training"]["final_loss"]);
+}
+
+TEST_F(GroundCli, VlmOnlyAblationAndBaselineDispatch) {
+  ASSERT_EQ(run(ground("--method ksl-vlm-only --epochs 2 --out " + p("v.json"))).code, 0);
+  EXPECT_EQ(ig::read_keys(p("v.json")).parameters["lambda_info"].get<double>(), 0.0);
+  const CliRun r = run(ground("--method vlm-only --out " + p("b.json")));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(ig::read_keys(p("b.json")).method, "vlm-only");
+  const CliRun l = run("ground --demos " + p("demos.h5") + " --concepts " + concepts() +
+                       " --method last-state --out " + p("l.json"));
+  EXPECT_EQ(l.code, 0) << l.err;
+}
+
+TEST_F(GroundCli, BadInputs) {
+  expect_error(ground("--method nonsense"), "--method");
+  expect_error("ground --demos " + p("demos.h5") + " --concepts " + concepts() + " --method infoground", "--scores");
+  expect_error(ground("--dt 4 --dt2 4"), "--dt2");
+  expect_error(ground("--margin 5"), "--margin");
+  expect_error(ground("--length stretch"), "--length");
+  expect_error(ground("--epochs 0"), "--epochs");
+  // scores computed for other demos (12 trajectories against 10)
+  expect_error("ground --demos " + p("other.h5") + " --concepts " + concepts() + " --scores " + p("scores.h5"),
+               "scores.h5");
+  expect_error("ground --demos " + p("missing.h5") + " --concepts " + concepts() + " --scores " + p("scores.h5"),
+               "missing");
+}
