@@ -64,6 +64,19 @@ std::array<double, 7> ik_step(const mjModel* m, const mjData* d, const PandaRobo
   mjtNum rv[3];
   mju_quat2Vel(rv, qerr, 1.0);
   for (int k = 0; k < 3; ++k) e[3 + k] = rv[k];
+  const double an = std::sqrt(lim.free_rot_axis[0] * lim.free_rot_axis[0] + lim.free_rot_axis[1] * lim.free_rot_axis[1] +
+                              lim.free_rot_axis[2] * lim.free_rot_axis[2]);
+  if (an > 0) {
+    // Project the rotational error and Jacobian rows onto the plane
+    // orthogonal to the free axis.
+    double a[3] = {lim.free_rot_axis[0] / an, lim.free_rot_axis[1] / an, lim.free_rot_axis[2] / an};
+    double ea = a[0] * e[3] + a[1] * e[4] + a[2] * e[5];
+    for (int k = 0; k < 3; ++k) e[3 + k] -= ea * a[k];
+    for (int c = 0; c < 7; ++c) {
+      double ja = a[0] * J[3][c] + a[1] * J[4][c] + a[2] * J[5][c];
+      for (int k = 0; k < 3; ++k) J[3 + k][c] -= ja * a[k];
+    }
+  }
   cap(e, 3, lim.max_lin);
   cap(e + 3, 3, lim.max_ang);
   // dq = J^T (J J^T + lambda^2 I)^-1 e

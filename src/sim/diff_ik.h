@@ -16,6 +16,10 @@ struct IkLimits {
   double max_ang = 0.15;   // rad per call: the orientation error is capped to this
   double damping = 0.05;   // DLS damping lambda
   double null_gain = 0.02; // fraction of (rest - q) pulled in the null space
+  // Non-zero: rotation about this world axis is left free (neither
+  // corrected nor held), e.g. tilting the hand about the fingers' closing
+  // axis to reach a little further while the pads stay parallel.
+  std::array<double, 3> free_rot_axis{0, 0, 0};
 };
 
 // Joint deltas (rad, 7 arm joints) that move the TCP toward target_pos

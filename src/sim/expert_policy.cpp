@@ -17,6 +17,9 @@ void ExpertPolicy::advance_phase() {
   if (!in_last_phase() && phase_done(phase_)) {
     ++phase_;
     steps_in_phase_ = 0;
+    stalled_steps_ = 0;
+    last_remaining_ = 1e9;
+    tilting_ = false;
   }
 }
 
@@ -49,16 +52,28 @@ double ExpertPolicy::body_yaw(int body) const {
 double ExpertPolicy::yaw_error(double yaw) const { return wrap_angle(yaw - hand_yaw(env_.data(), env_.robot())); }
 
 double ExpertPolicy::choose_grasp_yaw(double object_yaw) const {
+  return choose_grasp_yaw(object_yaw, {0, 0, 0}, {1e9, 1e9, 0});
+}
+
+double ExpertPolicy::choose_grasp_yaw(double object_yaw, const std::array<double, 3>& object,
+                                      const std::array<double, 3>& neighbour) const {
   const double now = hand_yaw(env_.data(), env_.robot());
   const double q7 = env_.data()->qpos[env_.robot().qpos_adr[6]];
-  std::vector<std::pair<double, double>> cands;  // |rotation|, yaw
+  const double nx = neighbour[0] - object[0], ny = neighbour[1] - object[1];
+  const bool crowded = std::hypot(nx, ny) < 0.1;
+  std::vector<std::pair<double, double>> all, clear;  // |rotation|, yaw
   for (int k = 0; k < 4; ++k) {
     double yaw = wrap_angle(object_yaw + k * M_PI / 2);
     double d = wrap_angle(yaw - now);
     // Joint 7 turns the hand about the downward tool axis: yaw up, q7 down.
     if (std::fabs(q7 - d) > 2.6) continue;
-    cands.push_back({std::fabs(d), yaw});
+    all.push_back({std::fabs(d), yaw});
+    // The fingers open along the world direction yaw - pi/2 (and back).
+    const double cx = std::cos(yaw - M_PI / 2), cy = std::sin(yaw - M_PI / 2);
+    if (!crowded || std::fabs(cx * nx + cy * ny) / std::hypot(nx, ny) < std::cos(M_PI / 4))
+      clear.push_back({std::fabs(d), yaw});
   }
+  auto& cands = clear.empty() ? all : clear;
   std::sort(cands.begin(), cands.end());
   if (cands.empty()) return now;
   return cands[std::min<size_t>(style_.yaw_rank, cands.size() - 1)].second;
@@ -76,7 +91,26 @@ double ExpertPolicy::follow_grasp_yaw(double chosen, double object_yaw) {
 
 void ExpertPolicy::move_tcp(const std::array<double, 3>& target, double yaw, double gripper, bool noisy,
                             float action[8], double speed_scale) {
+  drive(target, yaw, gripper, noisy, false, action, speed_scale);
+}
+
+void ExpertPolicy::reach_tcp(const std::array<double, 3>& target, double yaw, double gripper, bool noisy,
+                             float action[8], double speed_scale) {
+  const double remaining = dist(target, tcp());
+  if (remaining > 0.003 && last_remaining_ - remaining < 3e-4) ++stalled_steps_;
+  else stalled_steps_ = 0;
+  last_remaining_ = remaining;
+  tilting_ = tilting_ || stalled_steps_ >= 5;  // once tilted, stay free for the rest of the phase
+  drive(target, yaw, gripper, noisy && !tilting_, tilting_, action, speed_scale);
+}
+
+void ExpertPolicy::drive(const std::array<double, 3>& target, double yaw, double gripper, bool noisy, bool tilt,
+                         float action[8], double speed_scale) {
   IkLimits lim;
+  if (tilt) {
+    const mjtNum* R = env_.data()->xmat + 9 * env_.robot().hand_body;
+    lim.free_rot_axis = {R[1], R[4], R[7]};  // the hand's y axis: the fingers' closing axis
+  }
   double remaining = dist(target, tcp());
   lim.max_lin = std::min(style_.speed * speed_scale, std::max(0.002, style_.gain * remaining));
   lim.max_ang = std::max(0.02, 5.0 * style_.speed);

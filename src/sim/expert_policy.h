@@ -39,14 +39,23 @@ class ExpertPolicy {
   // style's seeded action noise (off while grasping or holding still).
   void move_tcp(const std::array<double, 3>& target, double yaw, double gripper, bool noisy, float action[8],
                 double speed_scale = 1.0);
+  // Like move_tcp, but once the TCP has stalled short of the target for a
+  // few steps in this phase (a target at the edge of the top-down
+  // workspace), the hand may tilt about the fingers' closing axis.
+  void reach_tcp(const std::array<double, 3>& target, double yaw, double gripper, bool noisy, float action[8],
+                 double speed_scale = 1.0);
 
   std::array<double, 3> tcp() const;
   std::array<double, 3> body_pos(int body) const;
   double body_yaw(int body) const;
   // The grasp yaw among the object's four symmetries (yaw + k pi/2): sorted
   // by rotation needed from the hand's current yaw, skipping ones that
-  // would push joint 7 near its limits; the style picks the rank.
+  // would push joint 7 near its limits and, when `neighbour` (xy) lies
+  // within 10 cm of `object` (xy), ones whose open fingers would point
+  // within 45 deg of it (they would hit it); the style picks the rank.
   double choose_grasp_yaw(double object_yaw) const;
+  double choose_grasp_yaw(double object_yaw, const std::array<double, 3>& object,
+                          const std::array<double, 3>& neighbour) const;
   // The symmetry of object_yaw closest to a previously chosen grasp yaw
   // (keeps the choice while the object turns a little).
   static double follow_grasp_yaw(double chosen, double object_yaw);
@@ -59,7 +68,12 @@ class ExpertPolicy {
   std::mt19937_64 rng_;
 
  private:
+  void drive(const std::array<double, 3>& target, double yaw, double gripper, bool noisy, bool tilt, float action[8],
+             double speed_scale);
   int phase_ = 0, steps_in_phase_ = 0;
+  int stalled_steps_ = 0;  // consecutive reach_tcp steps without progress (this phase)
+  double last_remaining_ = 1e9;
+  bool tilting_ = false;
   bool advanced_ = false;  // advance_phase() ran since the last action
 };
 

@@ -1,5 +1,6 @@
 #include "sim/pick_cube_expert.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/grasp_check.h"
@@ -59,8 +60,8 @@ bool PickCubeExpert::phase_done(int phase) {
     case kGrasped:
       return cube[2] >= lift_z_ - 0.01;
     case kLifted: {
-      auto goal = task_.goal();
-      return via_passed_ || style_.via_height <= 0 ? dist(cube, goal) < 0.008 : false;
+      const bool via_done = style_.via_height <= 0 || via_passed_;
+      return via_done && dist(cube, task_.goal()) < 0.008;
     }
     default:
       return false;
@@ -81,7 +82,7 @@ void PickCubeExpert::phase_action(int phase, float action[8]) {
       move_tcp({cube[0], cube[1], cube[2] + style_.approach_height}, grasp_yaw_, 1.0, true, action);
       break;
     case kAboveCube:
-      move_tcp({cube[0], cube[1], cube[2]}, grasp_yaw_, 1.0, false, action, 0.6);
+      reach_tcp({cube[0], cube[1], cube[2]}, grasp_yaw_, 1.0, false, action, 0.6);
       break;
     case kAligned:
       move_tcp(grasp_point_, grasp_yaw_, -1.0, false, action);

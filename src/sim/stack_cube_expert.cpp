@@ -1,5 +1,6 @@
 #include "sim/stack_cube_expert.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/grasp_check.h"
@@ -17,7 +18,8 @@ std::vector<std::string> StackCubeExpert::names() {
 
 StackCubeExpert::StackCubeExpert(StackCube& env, const ExpertStyle& style, uint64_t seed)
     : ExpertPolicy(env, style, seed), task_(env) {
-  grasp_yaw_ = choose_grasp_yaw(body_yaw(task_.cube_a()));
+  // Keep the open fingers from landing on B when the cubes are close.
+  grasp_yaw_ = choose_grasp_yaw(body_yaw(task_.cube_a()), body_pos(task_.cube_a()), body_pos(task_.cube_b()));
 }
 
 bool StackCubeExpert::phase_done(int phase) {
@@ -45,9 +47,11 @@ bool StackCubeExpert::phase_done(int phase) {
     case kGraspedA:
       return a[2] >= lift_z_ - 0.01;
     case kLiftedA:
-      return std::hypot(a[0] - b[0], a[1] - b[1]) < 0.004 && a[2] > b[2] + kCube + 0.005;
+      // 8 mm over B's centre (on-B allows 33 mm); at the far edge of the
+      // workspace the straightened elbow may stop the IK a few mm short.
+      return std::hypot(a[0] - b[0], a[1] - b[1]) < 0.008 && a[2] > b[2] + kCube + 0.005;
     case kAboveB:
-      if (a[2] - b[2] < kCube + 0.004 && std::hypot(a[0] - b[0], a[1] - b[1]) < 0.008) {
+      if (a[2] - b[2] < kCube + 0.004 && std::hypot(a[0] - b[0], a[1] - b[1]) < 0.012) {
         release_point_ = t;
         return true;
       }
@@ -75,7 +79,7 @@ void StackCubeExpert::phase_action(int phase, float action[8]) {
       move_tcp({a[0], a[1], a[2] + style_.approach_height}, grasp_yaw_, 1.0, true, action);
       break;
     case kAboveA:
-      move_tcp({a[0], a[1], a[2]}, grasp_yaw_, 1.0, false, action, 0.6);
+      reach_tcp({a[0], a[1], a[2]}, grasp_yaw_, 1.0, false, action, 0.6);
       break;
     case kAlignedA:
       move_tcp(grasp_point_, grasp_yaw_, -1.0, false, action);
@@ -94,12 +98,12 @@ void StackCubeExpert::phase_action(int phase, float action[8]) {
       }
       // Near B, come down to the hover height only once over it.
       if (std::hypot(a[0] - b[0], a[1] - b[1]) < 0.02) target[2] = hover;
-      move_tcp(carry(target), grasp_yaw_, -1.0, std::hypot(a[0] - b[0], a[1] - b[1]) > 0.03, action);
+      reach_tcp(carry(target), grasp_yaw_, -1.0, std::hypot(a[0] - b[0], a[1] - b[1]) > 0.03, action);
       break;
     }
     case kAboveB:
       // Lower A until it just touches B (slowly, no noise).
-      move_tcp(carry({b[0], b[1], b[2] + kCube + 0.001}), grasp_yaw_, -1.0, false, action, 0.3);
+      reach_tcp(carry({b[0], b[1], b[2] + kCube + 0.001}), grasp_yaw_, -1.0, false, action, 0.3);
       break;
     case kAOnB:
       move_tcp(release_point_, grasp_yaw_, 1.0, false, action);
