@@ -45,7 +45,7 @@ double median(std::vector<double> v) {
 // start state and the median round is reported, so a busy shared machine
 // slows all three alike and the ratios stay comparable.
 void throughput_table() {
-  std::printf("### Throughput (one core; medians of 7 interleaved rounds)\n\n");
+  std::printf("### Throughput (one core; medians of 7 interleaved rounds of 20 control steps)\n\n");
   std::printf("| task | raw mj_step /s | control steps /s | control steps /s, 128x128 render | "
               "control step / 25 raw mj_step (x) | render overhead (x) |\n|---|---|---|---|---|---|\n");
   for (const char* task : {"PickCube", "StackCube"}) {
@@ -57,31 +57,32 @@ void throughput_table() {
     mjData* d = env->data();
     std::vector<double> raw, ctrl, rend;
     ActionStream as;
-    float a[8];
+    const int n = 20;  // control steps per block
     for (int round = 0; round < 7; ++round) {
+      // The same start state and the same actions for every block.
+      std::vector<float> acts(8 * n);
+      for (int i = 0; i < n; ++i) as.next(&acts[8 * i]);
       // Raw physics: mj_step on the same model and data (servos holding
       // the start pose; no controller, gravity compensation or obs).
       env->set_state(start);
       auto t0 = Clock::now();
-      for (int i = 0; i < 25 * 40; ++i) mj_step(m, d);
-      raw.push_back(25 * 40 / seconds_since(t0));
+      for (int i = 0; i < 25 * n; ++i) mj_step(m, d);
+      raw.push_back(25 * n / seconds_since(t0));
       env->set_state(start);
       t0 = Clock::now();
-      for (int i = 0; i < 40; ++i) {
-        as.next(a);
-        env->step(a);
+      for (int i = 0; i < n; ++i) {
+        env->step(&acts[8 * i]);
         env->evaluate();
       }
-      ctrl.push_back(40 / seconds_since(t0));
+      ctrl.push_back(n / seconds_since(t0));
       env->set_state(start);
       t0 = Clock::now();
-      for (int i = 0; i < 20; ++i) {
-        as.next(a);
-        env->step(a);
+      for (int i = 0; i < n; ++i) {
+        env->step(&acts[8 * i]);
         env->evaluate();
         env->render();
       }
-      rend.push_back(20 / seconds_since(t0));
+      rend.push_back(n / seconds_since(t0));
     }
     const double r = median(raw), c = median(ctrl), g = median(rend);
     std::printf("| %s | %.0f | %.0f | %.0f | %.2f | %.2f |\n", task, r, c, g, (r / 25.0) / c, c / g);
