@@ -76,7 +76,7 @@ bool TurnFaucetExpert::phase_done(int phase) {
   const V3 t = tcp();
   switch (phase) {
     case kStart:
-      return dist(t, approach_point()) < 0.01 && std::fabs(yaw_error(yaw_)) < 0.08;
+      return via_ >= 2 && dist(t, approach_point()) < 0.01 && std::fabs(yaw_error(yaw_)) < 0.08;
     case kNear:
       return dist(t, push_point(0)) < 0.005;
     case kAligned:
@@ -93,9 +93,17 @@ void TurnFaucetExpert::phase_action(int phase, float action[8]) {
   const V3 r = sub(g, c);
   const double radius = std::max(0.03, std::sqrt(std::max(0.0, dot(r, r) - dot(r, a) * dot(r, a))));
   switch (phase) {
-    case kStart:
-      move_tcp(approach_point(), yaw_, -1.0, true, action);
+    case kStart: {
+      // Up to a height clear of the whole faucet, across, then to the
+      // approach point, so the hand never sweeps through the handle.
+      const V3 p = approach_point(), t = tcp();
+      const double clear = std::max(p[2], task_.joint_anchor()[2] + task_.faucet().arm_length + 0.06);
+      const V3 up{t[0], t[1], clear}, across{p[0], p[1], clear};
+      if (via_ == 0 && (t[2] >= clear - 0.01 || dist(t, up) < 0.01)) via_ = 1;
+      if (via_ == 1 && dist(t, across) < 0.015) via_ = 2;
+      move_tcp(via_ == 0 ? up : via_ == 1 ? across : p, yaw_, -1.0, via_ < 2, action);
       break;
+    }
     case kNear:
       move_tcp(push_point(0), yaw_, -1.0, false, action, 0.5);
       break;

@@ -33,6 +33,7 @@ class TurnFaucetExpert : public ExpertPolicy {
   std::array<double, 3> approach_point() const;
   TurnFaucet& task_;
   double yaw_ = 0, start_angle_ = 0, standoff_ = 0;
+  int via_ = 0;  // start phase: 0 rising, 1 crossing over, 2 to the approach point
 };
 
 }  // namespace ig::sim

@@ -151,10 +151,12 @@ std::vector<FaucetModel> build_models() {
   m.grip_fraction = 0.75, m.q_min = 0, m.q_max = 1.7, m.start_azimuth = 1.2;
   v.push_back(m);
 
+  // A wheel 1.7x the largest training one, lying low (its top stays under
+  // the hand's start pose, TCP about 0.16 m above the table).
   m = base_model("zs_bigwheel", "wheel", true);
-  on_side(m, 0.25, 0.17, true);
-  m.arms = 6, m.arm_length = 0.12, m.arm_half_width = 0.007, m.grip_fraction = 1.0;
-  m.q_min = 0, m.q_max = 1.3, m.start_azimuth = -0.7;
+  on_top(m, 0.05, {0, 0, 1});
+  m.arms = 6, m.arm_length = 0.12, m.arm_half_width = 0.007, m.arm_half_thickness = 0.007;
+  m.hub_half_height = 0.012, m.q_min = 0, m.q_max = 1.3, m.start_azimuth = 1.0;
   v.push_back(m);
   return v;
 }

@@ -23,8 +23,8 @@ class TurnFaucet : public MujocoEnv {
  public:
   static constexpr double kTargetFraction = 0.9;
   // Faucet xy ~ U(+-0.05) around (kCenterX, 0): ManiSkill2 centres it at the
-  // origin; ours sit 0.1 m further out so that the tallest models clear the
-  // hand at its start pose (TCP about (0, 0, 0.16)).
+  // origin; ours sit 0.1 m further out so that the tall models clear the
+  // hand at its start pose (TCP about (0, 0, 0.18)).
   static constexpr double kCenterX = 0.1;
 
   TurnFaucet();
