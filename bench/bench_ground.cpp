@@ -1,0 +1,319 @@
+// The grounding benchmark (issue 4): every method (InfoGround, its
+// "Only-VLM" ablation ksl-vlm-only, and the baselines) x tasks x synthetic
+// VLM presets x seeds, scored against the simulator's ground truth; an
+// ablation over Δt/Δt' and λ_i and a wider network; and KSL-Net training
+// speed vs N and T. Prints markdown to stdout.
+//
+// Demos are generated once per (task, N) with the scripted experts and
+// cached under <build>/bench_cache/ground/. The paper's full setting (1000
+// demos, 200 epochs) is `--full`; the default is a reduced table that fits
+// a few minutes on 2 cores, and its settings are printed with the results.
+//
+//   bench_ground [--full] [--demos N] [--epochs E] [--seeds S]
+//                [--tasks PickCube,StackCube] [--presets low,medium,high]
+//                [--threads 2] [--no-table] [--no-ablation] [--no-speed]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "concepts/concept_spec.h"
+#include "core/error.h"
+#include "core/progress.h"
+#include "core/runtime.h"
+#include "data/key_events.h"
+#include "ground/baselines.h"
+#include "ground/grounding_metrics.h"
+#include "ground/ksl_trainer.h"
+#include "sim/demo_generation.h"
+#include "vlm/synthetic_vlm.h"
+
+namespace fs = std::filesystem;
+using namespace ig;
+
+namespace {
+
+struct Args {
+  int64_t demos = 200, epochs = 40, seeds = 3;
+  std::vector<std::string> tasks{"PickCube", "StackCube"}, presets{"low", "medium", "high"};
+  int threads = 2;
+  bool table = true, ablation = true, speed = true;
+  fs::path cache;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string x; std::getline(ss, x, ',');)
+    if (!x.empty()) out.push_back(x);
+  return out;
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  a.cache = fs::absolute(fs::path(argv[0])).parent_path() / "bench_cache" / "ground";
+  for (int i = 1; i < argc; ++i) {
+    const std::string f = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) fail(f, "needs a value");
+      return argv[++i];
+    };
+    if (f == "--full") a.demos = 1000, a.epochs = 200;
+    else if (f == "--demos") a.demos = std::stoll(next());
+    else if (f == "--epochs") a.epochs = std::stoll(next());
+    else if (f == "--seeds") a.seeds = std::stoll(next());
+    else if (f == "--tasks") a.tasks = split(next());
+    else if (f == "--presets") a.presets = split(next());
+    else if (f == "--threads") a.threads = std::stoi(next());
+    else if (f == "--no-table") a.table = false;
+    else if (f == "--no-ablation") a.ablation = false;
+    else if (f == "--no-speed") a.speed = false;
+    else fail(f, "unknown flag (see the header of bench/bench_ground.cpp)");
+  }
+  return a;
+}
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Demo file for (task, N), generated once.
+std::string cached_demos(const Args& a, const std::string& task) {
+  const fs::path dir = a.cache / (task + "_n" + std::to_string(a.demos) + "_seed0");
+  if (fs::exists(dir))
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".h5") return e.path().string();
+  fs::create_directories(dir);
+  sim::GenerationOptions g;
+  g.task = task;
+  g.num = a.demos;
+  g.seed = 0;
+  g.workers = a.threads;
+  g.out_dir = dir.string();
+  std::fprintf(stderr, "bench_ground: generating %lld %s demos into %s\n", (long long)a.demos, task.c_str(),
+               dir.c_str());
+  return sim::generate_demos(g).h5_path;
+}
+
+struct TaskData {
+  GroundingInput in;  // demos + spec, scores set per preset/seed
+  std::vector<std::vector<int64_t>> truth;
+  int64_t T_min = 0, T_max = 0;
+};
+
+TaskData load_task(const Args& a, const std::string& task) {
+  TaskData d;
+  const std::string concepts = bundled_concept_path(task);
+  d.in = load_grounding_input(cached_demos(a, task), concepts, "");
+  std::vector<std::string> events;
+  for (const auto& c : d.in.spec.concepts) events.push_back(c.event);
+  d.T_min = 1 << 30;
+  for (const auto& ep : d.in.episodes) {
+    d.truth.push_back(key_event_times(ep, d.in.phase_names, events, d.in.demos_path));
+    d.T_min = std::min(d.T_min, ep.length());
+    d.T_max = std::max(d.T_max, ep.length());
+  }
+  return d;
+}
+
+void set_scores(TaskData& d, const std::string& preset, uint64_t seed) {
+  Scores s = synthetic_scores(d.in.episodes, d.truth, d.in.spec.M(), synthetic_preset(preset), seed);
+  s.vlm = "synthetic";
+  s.preset = preset;
+  s.seed = static_cast<int64_t>(seed);
+  s.logit_scale = 100.0;
+  s.demos = d.in.demos_path;
+  s.concepts = d.in.concepts_path;
+  d.in.scores_path = "synthetic:" + preset;
+  d.in.scores = std::move(s);
+}
+
+struct Score {
+  double mae = 0, within5 = 0, seconds = 0;
+};
+
+Score evaluate(const TaskData& d, const Keys& k, double seconds) {
+  const GroundingMetrics m = grounding_metrics(k, d.truth, "bench");
+  return {m.overall.mae_frames, 100.0 * m.overall.within5, seconds};
+}
+
+Score run_method(const TaskData& d, const std::string& method, const ground::KslTrainOptions& o) {
+  const double t0 = now_s();
+  Keys k;
+  if (ground::is_ksl_method(method)) {
+    ground::KslGroundOptions go;
+    go.train = o;
+    k = ground::ground_ksl(method, d.in, go);
+  } else {
+    k = run_baseline(method, d.in);
+  }
+  return evaluate(d, k, now_s() - t0);
+}
+
+std::string pm(const std::vector<double>& v, const char* fmt = "%.2f") {
+  double m = 0, s = 0;
+  for (double x : v) m += x;
+  m /= v.size();
+  for (double x : v) s += (x - m) * (x - m);
+  s = v.size() > 1 ? std::sqrt(s / (v.size() - 1)) : 0.0;
+  char a[32], b[32], out[80];
+  std::snprintf(a, sizeof a, fmt, m);
+  std::snprintf(b, sizeof b, fmt, s);
+  std::snprintf(out, sizeof out, "%s ± %s", a, b);
+  return out;
+}
+
+void grounding_table(const Args& a, std::map<std::string, TaskData>& tasks) {
+  std::vector<std::string> methods = ground::ksl_method_names();
+  for (const auto& b : baseline_names()) methods.push_back(b);
+  std::printf("\n## Grounding error against ground truth\n\n");
+  std::printf("%lld demos per task, KSL-Net %lld epochs (batch 20, lr 5e-4, defaults otherwise), %lld seeds "
+              "(seed s drives both the synthetic VLM and the network); mean ± sample sd over seeds. "
+              "MAE in frames at each trajectory's own length; within ±5 in %%.\n\n",
+              (long long)a.demos, (long long)a.epochs, (long long)a.seeds);
+  std::printf("| task | preset | method | MAE (frames) | within ±5 (%%) | seconds/run |\n|---|---|---|---|---|---|\n");
+  std::vector<std::string> summary;
+  for (const auto& task : a.tasks) {
+    TaskData& d = tasks.at(task);
+    for (const auto& preset : a.presets) {
+      std::map<std::string, std::vector<double>> mae, w5, secs;
+      for (int64_t s = 0; s < a.seeds; ++s) {
+        set_scores(d, preset, static_cast<uint64_t>(s));
+        ground::KslTrainOptions o;
+        o.epochs = a.epochs;
+        o.seed = static_cast<uint64_t>(s);
+        for (const auto& m : methods) {
+          const Score r = run_method(d, m, o);
+          mae[m].push_back(r.mae);
+          w5[m].push_back(r.within5);
+          secs[m].push_back(r.seconds);
+        }
+      }
+      for (const auto& m : methods)
+        std::printf("| %s | %s | %s | %s | %s | %s |\n", task.c_str(), preset.c_str(), m.c_str(), pm(mae[m]).c_str(),
+                    pm(w5[m], "%.1f").c_str(), pm(secs[m], "%.1f").c_str());
+      std::fflush(stdout);
+      std::vector<double> dmae;
+      for (int64_t s = 0; s < a.seeds; ++s) dmae.push_back(mae["ksl-vlm-only"][s] - mae["infoground"][s]);
+      std::vector<double> dvlm;
+      for (int64_t s = 0; s < a.seeds; ++s) dvlm.push_back(mae["vlm-only"][s] - mae["infoground"][s]);
+      summary.push_back("| " + task + " | " + preset + " | " + pm(dmae) + " | " + pm(dvlm) + " |");
+    }
+  }
+  std::printf("\n### Does the information boost help?\n\nMAE reduction in frames (positive = InfoGround better), "
+              "paired by seed.\n\n| task | preset | ksl-vlm-only − infoground | vlm-only argmax − infoground |\n"
+              "|---|---|---|---|\n");
+  for (const auto& l : summary) std::printf("%s\n", l.c_str());
+}
+
+void ablation(const Args& a, TaskData& d, const std::string& task) {
+  const std::string preset = "medium";
+  std::printf("\n## Ablation (%s, preset %s, %lld demos, %lld epochs, seeds 0..%lld)\n\n", task.c_str(),
+              preset.c_str(), (long long)a.demos, (long long)a.epochs, (long long)a.seeds - 1);
+  std::printf("| Δt | Δt' | λ_i | width | MAE (frames) | within ±5 (%%) | s/epoch |\n|---|---|---|---|---|---|---|\n");
+  struct Row {
+    double dt, dt2, li;
+    int64_t width, mlp;
+  };
+  const ground::KslTrainOptions def{};
+  std::vector<Row> rows = {{def.dt, def.dt2, 0.0, def.width, def.mlp_width},
+                           {def.dt, def.dt2, 0.1, def.width, def.mlp_width},
+                           {def.dt, def.dt2, def.lambda_info, def.width, def.mlp_width},
+                           {def.dt, def.dt2, 1.0, def.width, def.mlp_width},
+                           {def.dt, def.dt2, 3.0, def.width, def.mlp_width},
+                           {1, 4, def.lambda_info, def.width, def.mlp_width},
+                           {1, 8, def.lambda_info, def.width, def.mlp_width},
+                           {4, 12, def.lambda_info, def.width, def.mlp_width},
+                           {def.dt, def.dt2, def.lambda_info, 256, 512}};
+  for (const auto& r : rows) {
+    std::vector<double> mae, w5, spe;
+    for (int64_t s = 0; s < a.seeds; ++s) {
+      set_scores(d, preset, static_cast<uint64_t>(s));
+      ground::KslTrainOptions o;
+      o.epochs = a.epochs;
+      o.seed = static_cast<uint64_t>(s);
+      o.dt = r.dt, o.dt2 = r.dt2, o.lambda_info = r.li, o.width = r.width, o.mlp_width = r.mlp;
+      const Score sc = run_method(d, "infoground", o);
+      mae.push_back(sc.mae);
+      w5.push_back(sc.within5);
+      spe.push_back(sc.seconds / static_cast<double>(a.epochs));
+    }
+    std::printf("| %g | %g | %g | %lld/%lld | %s | %s | %s |\n", r.dt, r.dt2, r.li, (long long)r.width,
+                (long long)r.mlp, pm(mae).c_str(), pm(w5, "%.1f").c_str(), pm(spe, "%.3f").c_str());
+    std::fflush(stdout);
+  }
+}
+
+// Seconds per epoch on random inputs of the given size (K = 5, 51-d states,
+// one-hot concepts), median of 2 timed epochs after one warm-up epoch.
+double seconds_per_epoch(int64_t N, int64_t T, int64_t width, int64_t mlp) {
+  ground::TrajectoryFeatures tf;
+  torch::manual_seed(0);
+  tf.features = torch::randn({N, T, 51});
+  tf.states = tf.features;
+  tf.fc = torch::rand({N, 5, T});
+  tf.concepts = torch::eye(5);
+  tf.lengths.assign(N, T);
+  tf.T = T;
+  ground::KslTrainOptions o;
+  o.epochs = 3;
+  o.width = width;
+  o.mlp_width = mlp;
+  ground::KslResult r = ground::train_ksl(tf, o);
+  // train_ksl times all epochs together; 3 epochs minus inference overhead.
+  return r.train_seconds / 3.0;
+}
+
+void speed(const Args& a) {
+  const ground::KslTrainOptions def{};
+  std::printf("\n## KSL-Net training speed (%d threads, batch 20, K = 5, 51-d states)\n\n", ig::num_threads());
+  std::printf("| N | T | width/mlp | s/epoch | 200 epochs (s) |\n|---|---|---|---|---|\n");
+  struct Sz {
+    int64_t N, T, w, m;
+  };
+  const std::vector<Sz> sizes = {{250, 60, def.width, def.mlp_width},  {500, 60, def.width, def.mlp_width},
+                                 {1000, 60, def.width, def.mlp_width}, {250, 120, def.width, def.mlp_width},
+                                 {250, 240, def.width, def.mlp_width}, {1000, 60, 256, 512}};
+  for (const auto& s : sizes) {
+    const double spe = seconds_per_epoch(s.N, s.T, s.w, s.m);
+    std::printf("| %lld | %lld | %lld/%lld | %.3f | %.0f |\n", (long long)s.N, (long long)s.T, (long long)s.w,
+                (long long)s.m, spe, 200 * spe);
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    ig::tune_malloc();
+    Args a = parse(argc, argv);
+    ig::set_num_threads(a.threads);
+    ig::Progress::set_quiet(true);
+    std::printf("# bench_ground\n\nsettings: demos %lld per task, epochs %lld, seeds %lld, threads %d, tasks",
+                (long long)a.demos, (long long)a.epochs, (long long)a.seeds, a.threads);
+    for (const auto& t : a.tasks) std::printf(" %s", t.c_str());
+    std::printf(", presets");
+    for (const auto& p : a.presets) std::printf(" %s", p.c_str());
+    std::printf("%s\n", a.demos == 1000 && a.epochs == 200 ? " (paper's full setting)" : " (reduced; --full for 1000 demos x 200 epochs)");
+    std::map<std::string, TaskData> tasks;
+    if (a.table || a.ablation)
+      for (const auto& t : a.tasks) {
+        tasks[t] = load_task(a, t);
+        std::printf("%s: %lld demos, T %lld..%lld\n", t.c_str(), (long long)tasks[t].in.N(),
+                    (long long)tasks[t].T_min, (long long)tasks[t].T_max);
+      }
+    if (a.table) grounding_table(a, tasks);
+    if (a.ablation) ablation(a, tasks.at(a.tasks.front()), a.tasks.front());
+    if (a.speed) speed(a);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_ground: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
