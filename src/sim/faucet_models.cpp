@@ -95,7 +95,8 @@ std::vector<FaucetModel> build_models() {
 
   m = base_model("lever_side", "lever", false);
   on_side(m, 0.17, 0.12, false);
-  m.arm_length = 0.09, m.q_min = -0.8, m.q_max = 0.8, m.start_azimuth = -0.8;
+  // Starts 0.8 rad past the top and is pushed on down over the side.
+  m.arm_length = 0.09, m.q_min = -0.8, m.q_max = 0.8, m.start_azimuth = 0.8;
   v.push_back(m);
 
   m = base_model("knob_fin", "knob", false);
