@@ -73,7 +73,9 @@ void PickCubeExpert::phase_action(int phase, float action[8]) {
   const auto t = tcp();
   // While carrying, steer the cube: the TCP target keeps the current
   // TCP-to-cube offset (the cube may sit a little off-centre in the hand).
+  // A cube no longer in the hand (dropped) is not chased: the hand stops.
   auto carry = [&](const std::array<double, 3>& obj_target) {
+    if (dist(t, cube) > 0.04) return t;
     return std::array<double, 3>{obj_target[0] + t[0] - cube[0], obj_target[1] + t[1] - cube[1],
                                  obj_target[2] + t[2] - cube[2]};
   };

@@ -70,7 +70,10 @@ bool StackCubeExpert::phase_done(int phase) {
 void StackCubeExpert::phase_action(int phase, float action[8]) {
   const auto a = body_pos(task_.cube_a()), b = body_pos(task_.cube_b());
   const auto t = tcp();
+  // Steer A by the TCP, keeping their current offset; a dropped A (no
+  // longer in the hand) is not chased: the hand stops.
   auto carry = [&](const std::array<double, 3>& target) {
+    if (dist(t, a) > 0.04) return t;
     return std::array<double, 3>{target[0] + t[0] - a[0], target[1] + t[1] - a[1], target[2] + t[2] - a[2]};
   };
   const double hover = b[2] + kCube + 0.015 + 0.2 * style_.lift_height;
