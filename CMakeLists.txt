@@ -21,6 +21,7 @@ find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_library(OSMESA_LIB OSMesa REQUIRED)
 find_path(HTTPLIB_INCLUDE httplib.h REQUIRED)
+find_library(PCRE2_LIB pcre2-8 REQUIRED)  # CLIP tokenizer: \p{L} \p{N} classes
 
 # Torch's CMake config adds flags we do not want on non-torch targets; we
 # link it only where a stage needs networks (see ig_stage TORCH).
@@ -57,7 +58,7 @@ ig_stage(sim    DEPS ig_data mujoco::mujoco ${OSMESA_LIB} PNG::PNG)
 ig_stage(concepts DEPS ig_core)
 target_include_directories(ig_concepts SYSTEM PUBLIC ${HTTPLIB_INCLUDE})
 ig_stage(vlm    DEPS ig_data ig_concepts)
-ig_stage(clip   TORCH DEPS ig_vlm ig_sim PNG::PNG ZLIB::ZLIB)
+ig_stage(clip   TORCH DEPS ig_vlm ig_sim PNG::PNG ZLIB::ZLIB ${PCRE2_LIB})
 ig_stage(ground TORCH DEPS ig_vlm)
 
 # The program. Subcommands register themselves (src/cli/command.h), so the

@@ -18,6 +18,7 @@ PACKAGES=(
   libbenchmark-dev        # benchmarks
   libpng-dev              # PNG pictures (docs, CLIP inputs)
   zlib1g-dev              # gzip'd BPE vocabulary
+  libpcre2-dev            # CLIP tokenizer's Unicode classes (\p{L}, \p{N})
   python3-h5py            # tests cross-check our HDF5 files with an independent reader (/usr/bin/python3)
 )
 
