@@ -3,10 +3,11 @@
 // (docs/format-scores.md). Providers:
 //   --vlm synthetic --preset low|medium|high --seed S   noise model from ground truth (docs/synthetic-vlm.md)
 //   --vlm precomputed --from FILE                       import scores/embeddings computed elsewhere
-// (--vlm clip --weights PATH: added by the CLIP stage, see make_provider.)
+//   --vlm clip --weights PATH [--batch B --stride S --cache DIR]   native CLIP (docs/clip.md)
 #include <memory>
 
 #include "cli/command.h"
+#include "clip/clip_provider.h"
 #include "concepts/concept_spec.h"
 #include "core/error.h"
 #include "data/demo_file.h"
@@ -20,6 +21,7 @@ struct ScoreArgs {
   std::string vlm = "synthetic", preset = "medium", from, demos, concepts, out;
   uint64_t seed = 0;
   double logit_scale = -1;
+  ig::clip::ClipScorerOptions clip;
 };
 
 // Imports an outside file through the common provider interface.
@@ -41,9 +43,8 @@ std::unique_ptr<ig::CompatibilityProvider> make_provider(const ScoreArgs& a) {
     if (a.from.empty()) ig::fail("--from", "--vlm precomputed needs --from FILE (an HDF5 file of scores or embeddings)");
     return std::make_unique<PrecomputedProvider>(a.from);
   }
-  // Further providers (the CLIP stage's `--vlm clip --weights PATH`) are
-  // constructed here.
-  ig::fail("--vlm", "unknown provider '" + a.vlm + "' (expected synthetic or precomputed)");
+  if (a.vlm == "clip") return ig::clip::make_clip_provider(a.clip);
+  ig::fail("--vlm", "unknown provider '" + a.vlm + "' (expected synthetic, precomputed or clip)");
 }
 
 void run(const ScoreArgs& a) {
@@ -71,10 +72,15 @@ void run(const ScoreArgs& a) {
 void setup(CLI::App& app) {
   auto a = std::make_shared<ScoreArgs>();
   auto* sub = app.add_subcommand("score", "Compute VLM compatibility scores of demos with a concept spec");
-  sub->add_option("--vlm", a->vlm, "provider: synthetic or precomputed")->capture_default_str();
+  sub->add_option("--vlm", a->vlm, "provider: synthetic, precomputed or clip")->capture_default_str();
   sub->add_option("--preset", a->preset, "synthetic: noise preset low, medium or high")->capture_default_str();
   sub->add_option("--seed", a->seed, "synthetic: seed")->capture_default_str();
   sub->add_option("--from", a->from, "precomputed: HDF5 with scores [N,K,M,T] or image/text embeddings");
+  sub->add_option("--weights", a->clip.weights, "clip: weights (.safetensors, OpenAI .pt archive, Hugging Face folder)");
+  sub->add_option("--vocab", a->clip.vocab, "clip: bpe_simple_vocab_16e6.txt.gz (default: next to the weights)");
+  sub->add_option("--batch", a->clip.batch, "clip: images per forward pass")->capture_default_str();
+  sub->add_option("--stride", a->clip.stride, "clip: embed every s-th frame, interpolate the rest")->capture_default_str();
+  sub->add_option("--cache", a->clip.cache_dir, "clip: directory of per-trajectory embeddings; a rerun resumes from it");
   sub->add_option("--logit-scale", a->logit_scale, "override the logit scale tau stored with the scores");
   sub->add_option("--demos", a->demos, "demonstrations (.h5)")->required();
   sub->add_option("--concepts", a->concepts, "concept spec (.json)")->required();

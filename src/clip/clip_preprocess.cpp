@@ -153,15 +153,18 @@ Array<uint8_t> resize_center_crop(const Array<uint8_t>& img, int64_t R) {
   return out;
 }
 
-torch::Tensor normalize_image(const Array<uint8_t>& img) {
+void normalize_image_into(const Array<uint8_t>& img, float* o) {
   static const float mean[3] = {0.48145466f, 0.4578275f, 0.40821073f};
   static const float stdv[3] = {0.26862954f, 0.26130258f, 0.27577711f};
   const int64_t h = img.dim(0), w = img.dim(1);
-  torch::Tensor t = torch::empty({3, h, w}, torch::kFloat32);
-  float* o = t.data_ptr<float>();
   for (int c = 0; c < 3; ++c)
     for (int64_t i = 0; i < h * w; ++i)
       o[c * h * w + i] = (static_cast<float>(img.data[i * 3 + c]) / 255.0f - mean[c]) / stdv[c];
+}
+
+torch::Tensor normalize_image(const Array<uint8_t>& img) {
+  torch::Tensor t = torch::empty({3, img.dim(0), img.dim(1)}, torch::kFloat32);
+  normalize_image_into(img, t.data_ptr<float>());
   return t;
 }
 

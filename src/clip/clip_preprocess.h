@@ -20,8 +20,10 @@ namespace ig::clip {
 Array<uint8_t> pil_bicubic_resize(const Array<uint8_t>& img, int64_t out_w, int64_t out_h);
 // Resize + CenterCrop, uint8 [R, R, 3].
 Array<uint8_t> resize_center_crop(const Array<uint8_t>& img, int64_t R);
-// Normalised float32 [3, R, R] from an already R x R uint8 image.
+// Normalised float32 [3, H, W] from an already cropped uint8 image.
 torch::Tensor normalize_image(const Array<uint8_t>& img);
+// The same written to out[3 * H * W] (no torch calls: safe on any thread).
+void normalize_image_into(const Array<uint8_t>& img, float* out);
 // The whole transform: uint8 [H, W, 3] -> float32 [3, R, R].
 torch::Tensor preprocess_image(const Array<uint8_t>& img, int64_t R);
 

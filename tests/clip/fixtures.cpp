@@ -1,5 +1,9 @@
 #include "fixtures.h"
 
+#include "clip/bpe_tokenizer.h"
+
+#include <zlib.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -30,6 +34,25 @@ torch::Tensor expected_tokens() {
   for (const auto& t : expected()["texts"])
     for (const auto& x : t["token_ids"]) ids.push_back(x.get<int64_t>());
   return torch::tensor(ids).reshape({-1, 77});
+}
+
+void write_hf_tokenizer_files(const std::string& dir) {
+  const auto openai = ig::clip::BpeTokenizer::from_openai_vocab(fixture("bpe_simple_vocab_16e6.txt.gz"));
+  nlohmann::json vocab = nlohmann::json::object();
+  for (int64_t i = 0; i < openai.vocab_size(); ++i) vocab[openai.token_string(i)] = i;
+  std::ofstream(dir + "/vocab.json") << vocab.dump();
+  gzFile f = gzopen(fixture("bpe_simple_vocab_16e6.txt.gz").c_str(), "rb");
+  std::string text;
+  char buf[65536];
+  int n;
+  while ((n = gzread(f, buf, sizeof buf)) > 0) text.append(buf, n);
+  gzclose(f);
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);  // header
+  std::ofstream m(dir + "/merges.txt");
+  m << "#version: 0.2\n";
+  for (int i = 0; i < 48894 && std::getline(lines, line); ++i) m << line << "\n";
 }
 
 std::string check_close(const torch::Tensor& a0, const torch::Tensor& b0) {

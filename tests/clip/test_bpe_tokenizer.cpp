@@ -1,6 +1,5 @@
 // Token ids against OpenAI's clip.tokenize (expected.json): exact.
 #include <gtest/gtest.h>
-
 #include <zlib.h>
 
 #include <filesystem>
@@ -100,24 +99,7 @@ TEST(BpeTokenizer, HuggingFaceFilesGiveTheSameIds) {
   // per line), read back through the HF path.
   const auto dir = std::filesystem::path(IG_BINARY_DIR) / "test_clip_hf_tokenizer";
   std::filesystem::create_directories(dir);
-  nlohmann::json vocab = nlohmann::json::object();
-  for (int64_t i = 0; i < tok().vocab_size(); ++i) vocab[tok().token_string(i)] = i;
-  std::ofstream(dir / "vocab.json") << vocab.dump();
-  {
-    gzFile f = gzopen(fixture("bpe_simple_vocab_16e6.txt.gz").c_str(), "rb");
-    ASSERT_TRUE(f);
-    std::string text;
-    char buf[65536];
-    int n;
-    while ((n = gzread(f, buf, sizeof buf)) > 0) text.append(buf, n);
-    gzclose(f);
-    std::istringstream lines(text);
-    std::string line;
-    std::getline(lines, line);  // header
-    std::ofstream m(dir / "merges.txt");
-    m << "#version: 0.2\n";
-    for (int i = 0; i < 48894 && std::getline(lines, line); ++i) m << line << "\n";
-  }
+  testing::write_hf_tokenizer_files(dir.string());
   const BpeTokenizer hf = BpeTokenizer::from_hf_files((dir / "vocab.json").string(), (dir / "merges.txt").string());
   EXPECT_EQ(hf.vocab_size(), 49408);
   for (const auto& t : expected()["texts"]) EXPECT_EQ(hf.tokenize(t["text"]), ids_of(t["token_ids"]));

@@ -1,0 +1,132 @@
+// `infoground clip encode` and `infoground score --vlm clip` as a user runs
+// them: real program, real fixture weights, real demo files.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "vlm/scores_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+Run run(const std::string& args, const fs::path& dir) {
+  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
+  const std::string cmd = std::string(IG_PROGRAM) + " --quiet " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  return {WEXITSTATUS(status), slurp(out), slurp(err)};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(IG_BINARY_DIR) / "test_tmp" / ("clip_cli_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string fixture(const std::string& f) { return std::string(IG_SHARED_DIR) + "/fixtures/clip/" + f; }
+
+const nlohmann::json& expected() {
+  static const nlohmann::json j = nlohmann::json::parse(std::ifstream(fixture("expected.json")));
+  return j;
+}
+
+TEST(ClipCli, EncodeJsonMatchesOpenAI) {
+  const fs::path dir = scratch("encode");
+  const auto& t0 = expected()["texts"][0];
+  const Run r = run("clip encode --weights " + fixture("tiny_vit.safetensors") + " --text \"" +
+                        t0["text"].get<std::string>() + "\" --image " + fixture("img0.png") + " --json",
+                    dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  std::vector<int64_t> want;
+  for (const auto& id : t0["token_ids"])
+    if (id.get<int64_t>() != 0) want.push_back(id.get<int64_t>());
+  EXPECT_EQ(j["texts"][0]["ids"].get<std::vector<int64_t>>(), want);
+  const auto& m = expected()["models"]["tiny_vit"];
+  const auto te = j["texts"][0]["embedding"].get<std::vector<double>>();
+  const auto ie = j["images"][0]["embedding"].get<std::vector<double>>();
+  ASSERT_EQ(te.size(), 32u);
+  ASSERT_EQ(ie.size(), 32u);
+  for (size_t d = 0; d < 32; ++d) {
+    const double bt = m["encode_text"][0][d].get<double>(), bi = m["encode_image_preprocessed"][0][d].get<double>();
+    EXPECT_LE(std::abs(te[d] - bt), 1e-5 + 1e-4 * std::abs(bt)) << d;
+    EXPECT_LE(std::abs(ie[d] - bi), 1e-5 + 1e-4 * std::abs(bi)) << d;
+  }
+  const double l = m["logits_per_image_preprocessed"][0][0].get<double>();
+  EXPECT_LE(std::abs(j["logits_per_image"][0][0].get<double>() - l), 1e-5 + 1e-4 * std::abs(l));
+}
+
+TEST(ClipCli, EncodeErrorsAreOneLine) {
+  const fs::path dir = scratch("encode_err");
+  Run r = run("clip encode --weights " + fixture("img0.png") + " --text hi", dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("img0.png"), std::string::npos) << r.err;
+  std::string long_text;
+  for (int i = 0; i < 100; ++i) long_text += "word ";
+  r = run("clip encode --weights " + fixture("tiny_vit.safetensors") + " --no-truncate --text \"" + long_text + "\"", dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("too long for context length 77"), std::string::npos) << r.err;
+}
+
+TEST(ClipCli, ScoreWithClipWritesTheScoresFile) {
+  const fs::path dir = scratch("score");
+  Run r = run("demos generate --task PickCube --num 2 --seed 1 --render 32 --out " + (dir / "demos").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string h5;
+  for (const auto& e : fs::directory_iterator(dir / "demos"))
+    if (e.path().extension() == ".h5") h5 = e.path().string();
+  ASSERT_FALSE(h5.empty());
+  const nlohmann::json spec = {
+      {"version", 1},
+      {"task", "PickCube"},
+      {"task_text", "pick up the cube"},
+      {"success_text", "the cube is lifted"},
+      {"concepts",
+       {{{"description", "The gripper is above the cube."}, {"paraphrases", {"gripper over the cube", "arm above a red cube"}}},
+        {{"description", "The cube is grasped."}, {"paraphrases", {"cube held in the gripper", "the gripper grasps the cube"}}}}}};
+  std::ofstream(dir / "concepts.json") << spec.dump(2);
+  const std::string common = "score --vlm clip --weights " + fixture("tiny_vit.safetensors") + " --demos " + h5 +
+                             " --concepts " + (dir / "concepts.json").string();
+  r = run(common + " --stride 2 --batch 8 --cache " + (dir / "cache").string() + " --out " + (dir / "s.h5").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("clip:tiny_vit"), std::string::npos) << r.out;
+  const ig::Scores s = ig::read_scores((dir / "s.h5").string());
+  EXPECT_EQ(s.N(), 2);
+  EXPECT_EQ(s.K(), 2);
+  EXPECT_EQ(s.M(), 2);
+  EXPECT_EQ(s.frame_stride, 2);
+  EXPECT_TRUE(s.has_embeddings());
+  EXPECT_EQ(s.text_embeddings.dim(2), 32);
+  EXPECT_TRUE(fs::exists(dir / "cache/traj_1.safetensors"));
+
+  r = run(common + " --stride 0 --out " + (dir / "bad.h5").string(), dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--stride"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.h5"));
+  r = run("score --vlm clip --demos " + h5 + " --concepts " + (dir / "concepts.json").string() + " --out " +
+              (dir / "bad.h5").string(),
+          dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--weights"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.h5"));
+}
+
+}  // namespace
