@@ -17,12 +17,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   int code;
   std::string out, err;
 };
 
-Run run(const std::string& args, const fs::path& dir) {
+CliRun run(const std::string& args, const fs::path& dir) {
   const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
   const std::string cmd = std::string(IG_PROGRAM) + " --quiet " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
@@ -50,7 +50,7 @@ const nlohmann::json& expected() {
 TEST(ClipCli, EncodeJsonMatchesOpenAI) {
   const fs::path dir = scratch("encode");
   const auto& t0 = expected()["texts"][0];
-  const Run r = run("clip encode --weights " + fixture("tiny_vit.safetensors") + " --text \"" +
+  const CliRun r = run("clip encode --weights " + fixture("tiny_vit.safetensors") + " --text \"" +
                         t0["text"].get<std::string>() + "\" --image " + fixture("img0.png") + " --json",
                     dir);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -75,7 +75,7 @@ TEST(ClipCli, EncodeJsonMatchesOpenAI) {
 
 TEST(ClipCli, EncodeErrorsAreOneLine) {
   const fs::path dir = scratch("encode_err");
-  Run r = run("clip encode --weights " + fixture("img0.png") + " --text hi", dir);
+  CliRun r = run("clip encode --weights " + fixture("img0.png") + " --text hi", dir);
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("img0.png"), std::string::npos) << r.err;
@@ -88,7 +88,7 @@ TEST(ClipCli, EncodeErrorsAreOneLine) {
 
 TEST(ClipCli, ScoreWithClipWritesTheScoresFile) {
   const fs::path dir = scratch("score");
-  Run r = run("demos generate --task PickCube --num 2 --seed 1 --render 32 --out " + (dir / "demos").string(), dir);
+  CliRun r = run("demos generate --task PickCube --num 2 --seed 1 --render 32 --out " + (dir / "demos").string(), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   std::string h5;
   for (const auto& e : fs::directory_iterator(dir / "demos"))
