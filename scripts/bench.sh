@@ -2,6 +2,8 @@
 # Runs every benchmark program (bench/*.cpp -> BUILD/bench_*) and writes one
 # report, bench/results/latest.md, headed by date, machine and command.
 # Usage: scripts/bench.sh BUILD_DIR [bench_name ...]
+# Extra arguments for one program: BENCH_ARGS_<name>="..." (e.g.
+# BENCH_ARGS_bench_ground="--full"); they are recorded in the report.
 set -euo pipefail
 build=${1:-build}
 shift || true
@@ -29,8 +31,11 @@ for n in "${names[@]}"; do
   if [ ! -x "$exe" ]; then echo "bench: $exe not built" >&2; status=1; continue; fi
   echo "bench: running $n" >&2
   start=$(date +%s)
-  { echo "## $n"; echo; } >> "$tmp"
-  if ! "$exe" >> "$tmp"; then echo "bench: $n failed" >&2; echo "(failed)" >> "$tmp"; status=1; fi
+  argvar="BENCH_ARGS_$n"
+  args=${!argvar:-}
+  { echo "## $n $args"; echo; } >> "$tmp"
+  # shellcheck disable=SC2086
+  if ! "$exe" $args >> "$tmp"; then echo "bench: $n failed" >&2; echo "(failed)" >> "$tmp"; status=1; fi
   echo "" >> "$tmp"
   echo "_${n}: $(( $(date +%s) - start )) s_" >> "$tmp"
   echo "" >> "$tmp"
