@@ -40,6 +40,7 @@ for n in "${names[@]}"; do
   echo "_${n}: $(( $(date +%s) - start )) s_" >> "$tmp"
   echo "" >> "$tmp"
 done
+chmod 644 "$tmp"  # mktemp makes it private
 mv "$tmp" "$out"
 trap - EXIT
 echo "bench: wrote $out" >&2
