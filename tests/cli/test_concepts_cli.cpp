@@ -1,15 +1,13 @@
 // `infoground concepts` end to end: the real program against a real local
 // server playing the model.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "../concepts/fake_chat_server.h"
+#include "program_run.h"
 #include "concepts/concept_spec.h"
 #include "core/atomic_file.h"
 
@@ -21,20 +19,7 @@ namespace {
 
 const char* kKey = "sk-cli-test-5d2b8e-secret";
 
-struct ProgramRun {
-  int code;
-  std::string out;  // stdout + stderr
-};
-ProgramRun run(const std::string& args) {
-  const std::string cmd = std::string(IG_PROGRAM) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
+ProgramRun run(const std::string& args) { return run_program(args); }
 
 fs::path scratch(const std::string& name) {
   fs::path d = fs::temp_directory_path() / ("ig_concepts_cli_" + name + "_" + std::to_string(::getpid()));
