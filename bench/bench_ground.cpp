@@ -5,13 +5,20 @@
 // speed vs N and T. Prints markdown to stdout.
 //
 // Demos are generated once per (task, N) with the scripted experts and
-// cached under <build>/bench_cache/ground/. The paper's full setting (1000
-// demos, 200 epochs) is `--full`; the default is a reduced table that fits
-// a few minutes on 2 cores, and its settings are printed with the results.
+// cached under <build>/bench_cache/ground/. `--full` is the table:
+// 1000 demos per task, 3 seeds, PickCube and StackCube at every preset,
+// PegInsertionSide and TurnFaucet at medium, 40 epochs (2000 steps of 20
+// trajectories; a 200-epoch row checks that this has converged and times
+// the paper's full setting on real demos); the ablation on 200 PickCube
+// demos at 100 epochs. The default is a reduced version that fits a few
+// minutes on 2 cores. Every setting is printed with the results.
 //
 //   bench_ground [--full] [--demos N] [--epochs E] [--seeds S]
 //                [--tasks PickCube,StackCube] [--presets low,medium,high]
-//                [--threads 2] [--no-table] [--no-ablation] [--no-speed]
+//                [--medium-tasks PegInsertionSide,TurnFaucet]
+//                [--ablation-demos N] [--ablation-epochs E] [--tau2 40]
+//                [--threads 2] [--no-table] [--no-ablation] [--no-speed] [--no-landscape]
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,8 +34,11 @@
 #include "core/progress.h"
 #include "core/runtime.h"
 #include "data/key_events.h"
+#include "data/length_normalize.h"
 #include "ground/baselines.h"
+#include "ground/grounding_inputs.h"
 #include "ground/grounding_metrics.h"
+#include "ground/loss_infoboost.h"
 #include "ground/ksl_trainer.h"
 #include "sim/demo_generation.h"
 #include "vlm/synthetic_vlm.h"
@@ -41,8 +51,14 @@ namespace {
 struct Args {
   int64_t demos = 200, epochs = 40, seeds = 3;
   std::vector<std::string> tasks{"PickCube", "StackCube"}, presets{"low", "medium", "high"};
+  std::vector<std::string> medium_tasks;  // tasks run at the medium preset only
+  int64_t ablation_demos = 200, ablation_epochs = 40;
+  // A second f^c logit scale for the KSL-Net rows (0: none): the file's
+  // τ = 100 leaves concepts stuck where f^c is flat (docs/ksl-net.md).
+  double tau2 = 40;
+  bool convergence = false;  // a 200-epoch row against the table's epochs
   int threads = 2;
-  bool table = true, ablation = true, speed = true;
+  bool table = true, ablation = true, speed = true, landscape = true;
   fs::path cache;
 };
 
@@ -63,16 +79,24 @@ Args parse(int argc, char** argv) {
       if (i + 1 >= argc) fail(f, "needs a value");
       return argv[++i];
     };
-    if (f == "--full") a.demos = 1000, a.epochs = 200;
+    if (f == "--full") {
+      a.demos = 1000, a.epochs = 40, a.ablation_demos = 200, a.ablation_epochs = 100, a.convergence = true;
+      a.medium_tasks = {"PegInsertionSide", "TurnFaucet"};
+    }
     else if (f == "--demos") a.demos = std::stoll(next());
     else if (f == "--epochs") a.epochs = std::stoll(next());
     else if (f == "--seeds") a.seeds = std::stoll(next());
     else if (f == "--tasks") a.tasks = split(next());
     else if (f == "--presets") a.presets = split(next());
+    else if (f == "--medium-tasks") a.medium_tasks = split(next());
+    else if (f == "--ablation-demos") a.ablation_demos = std::stoll(next());
+    else if (f == "--ablation-epochs") a.ablation_epochs = std::stoll(next());
+    else if (f == "--tau2") a.tau2 = std::stod(next());
     else if (f == "--threads") a.threads = std::stoi(next());
     else if (f == "--no-table") a.table = false;
     else if (f == "--no-ablation") a.ablation = false;
     else if (f == "--no-speed") a.speed = false;
+    else if (f == "--no-landscape") a.landscape = false;
     else fail(f, "unknown flag (see the header of bench/bench_ground.cpp)");
   }
   return a;
@@ -83,19 +107,19 @@ double now_s() {
 }
 
 // Demo file for (task, N), generated once.
-std::string cached_demos(const Args& a, const std::string& task) {
-  const fs::path dir = a.cache / (task + "_n" + std::to_string(a.demos) + "_seed0");
+std::string cached_demos(const Args& a, const std::string& task, int64_t num) {
+  const fs::path dir = a.cache / (task + "_n" + std::to_string(num) + "_seed0");
   if (fs::exists(dir))
     for (const auto& e : fs::directory_iterator(dir))
       if (e.path().extension() == ".h5") return e.path().string();
   fs::create_directories(dir);
   sim::GenerationOptions g;
   g.task = task;
-  g.num = a.demos;
+  g.num = num;
   g.seed = 0;
   g.workers = a.threads;
   g.out_dir = dir.string();
-  std::fprintf(stderr, "bench_ground: generating %lld %s demos into %s\n", (long long)a.demos, task.c_str(),
+  std::fprintf(stderr, "bench_ground: generating %lld %s demos into %s\n", (long long)num, task.c_str(),
                dir.c_str());
   return sim::generate_demos(g).h5_path;
 }
@@ -106,10 +130,10 @@ struct TaskData {
   int64_t T_min = 0, T_max = 0;
 };
 
-TaskData load_task(const Args& a, const std::string& task) {
+TaskData load_task(const Args& a, const std::string& task, int64_t num) {
   TaskData d;
   const std::string concepts = bundled_concept_path(task);
-  d.in = load_grounding_input(cached_demos(a, task), concepts, "");
+  d.in = load_grounding_input(cached_demos(a, task, num), concepts, "");
   std::vector<std::string> events;
   for (const auto& c : d.in.spec.concepts) events.push_back(c.event);
   d.T_min = 1 << 30;
@@ -142,12 +166,16 @@ Score evaluate(const TaskData& d, const Keys& k, double seconds) {
   return {m.overall.mae_frames, 100.0 * m.overall.within5, seconds};
 }
 
-Score run_method(const TaskData& d, const std::string& method, const ground::KslTrainOptions& o) {
+// A method name with "@tau<X>" runs that KSL-Net method with f^c at τ = X.
+Score run_method(const TaskData& d, const std::string& name, const ground::KslTrainOptions& o) {
   const double t0 = now_s();
   Keys k;
+  const auto at = name.find("@tau");
+  const std::string method = name.substr(0, at);
   if (ground::is_ksl_method(method)) {
     ground::KslGroundOptions go;
     go.train = o;
+    if (at != std::string::npos) go.logit_scale = std::stod(name.substr(at + 4));
     k = ground::ground_ksl(method, d.in, go);
   } else {
     k = run_baseline(method, d.in);
@@ -168,82 +196,167 @@ std::string pm(const std::vector<double>& v, const char* fmt = "%.2f") {
   return out;
 }
 
+std::string tau_name(const std::string& method, double tau) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%s@tau%g", method.c_str(), tau);
+  return b;
+}
+
+// (task, preset) cells of the table: every preset for `tasks`, medium only
+// for `medium_tasks`.
+std::vector<std::pair<std::string, std::string>> table_cells(const Args& a) {
+  std::vector<std::pair<std::string, std::string>> cells;
+  for (const auto& t : a.tasks)
+    for (const auto& p : a.presets) cells.emplace_back(t, p);
+  for (const auto& t : a.medium_tasks) cells.emplace_back(t, "medium");
+  return cells;
+}
+
 void grounding_table(const Args& a, std::map<std::string, TaskData>& tasks) {
   std::vector<std::string> methods = ground::ksl_method_names();
+  if (a.tau2 > 0)
+    for (const auto& m : ground::ksl_method_names()) methods.push_back(tau_name(m, a.tau2));
   for (const auto& b : baseline_names()) methods.push_back(b);
   std::printf("\n## Grounding error against ground truth\n\n");
   std::printf("%lld demos per task, KSL-Net %lld epochs (batch 20, lr 5e-4, defaults otherwise), %lld seeds "
               "(seed s drives both the synthetic VLM and the network); mean ± sample sd over seeds. "
-              "MAE in frames at each trajectory's own length; within ±5 in %%.\n\n",
-              (long long)a.demos, (long long)a.epochs, (long long)a.seeds);
+              "MAE in frames at each trajectory's own length; within ±5 in %%. "
+              "`@tau%g`: the same KSL-Net method with f^c at logit scale %g instead of the file's 100.\n\n",
+              (long long)a.demos, (long long)a.epochs, (long long)a.seeds, a.tau2, a.tau2);
   std::printf("| task | preset | method | MAE (frames) | within ±5 (%%) | seconds/run |\n|---|---|---|---|---|---|\n");
   std::vector<std::string> summary;
-  for (const auto& task : a.tasks) {
-    TaskData& d = tasks.at(task);
-    for (const auto& preset : a.presets) {
-      std::map<std::string, std::vector<double>> mae, w5, secs;
-      for (int64_t s = 0; s < a.seeds; ++s) {
-        set_scores(d, preset, static_cast<uint64_t>(s));
-        ground::KslTrainOptions o;
-        o.epochs = a.epochs;
-        o.seed = static_cast<uint64_t>(s);
-        for (const auto& m : methods) {
-          const Score r = run_method(d, m, o);
-          mae[m].push_back(r.mae);
-          w5[m].push_back(r.within5);
-          secs[m].push_back(r.seconds);
-        }
-      }
-      for (const auto& m : methods)
-        std::printf("| %s | %s | %s | %s | %s | %s |\n", task.c_str(), preset.c_str(), m.c_str(), pm(mae[m]).c_str(),
-                    pm(w5[m], "%.1f").c_str(), pm(secs[m], "%.1f").c_str());
-      std::fflush(stdout);
-      std::vector<double> dmae;
-      for (int64_t s = 0; s < a.seeds; ++s) dmae.push_back(mae["ksl-vlm-only"][s] - mae["infoground"][s]);
-      std::vector<double> dvlm;
-      for (int64_t s = 0; s < a.seeds; ++s) dvlm.push_back(mae["vlm-only"][s] - mae["infoground"][s]);
-      summary.push_back("| " + task + " | " + preset + " | " + pm(dmae) + " | " + pm(dvlm) + " |");
-    }
-  }
-  std::printf("\n### Does the information boost help?\n\nMAE reduction in frames (positive = InfoGround better), "
-              "paired by seed.\n\n| task | preset | ksl-vlm-only − infoground | vlm-only argmax − infoground |\n"
-              "|---|---|---|---|\n");
-  for (const auto& l : summary) std::printf("%s\n", l.c_str());
-}
-
-void ablation(const Args& a, TaskData& d, const std::string& task) {
-  const std::string preset = "medium";
-  std::printf("\n## Ablation (%s, preset %s, %lld demos, %lld epochs, seeds 0..%lld)\n\n", task.c_str(),
-              preset.c_str(), (long long)a.demos, (long long)a.epochs, (long long)a.seeds - 1);
-  std::printf("| Δt | Δt' | λ_i | width | MAE (frames) | within ±5 (%%) | s/epoch |\n|---|---|---|---|---|---|---|\n");
-  struct Row {
-    double dt, dt2, li;
-    int64_t width, mlp;
+  auto paired = [&](std::map<std::string, std::vector<double>>& mae, const std::string& x, const std::string& y) {
+    std::vector<double> d;
+    for (int64_t s = 0; s < a.seeds; ++s) d.push_back(mae[x][s] - mae[y][s]);
+    return pm(d);
   };
-  const ground::KslTrainOptions def{};
-  std::vector<Row> rows = {{def.dt, def.dt2, 0.0, def.width, def.mlp_width},
-                           {def.dt, def.dt2, 0.1, def.width, def.mlp_width},
-                           {def.dt, def.dt2, def.lambda_info, def.width, def.mlp_width},
-                           {def.dt, def.dt2, 1.0, def.width, def.mlp_width},
-                           {def.dt, def.dt2, 3.0, def.width, def.mlp_width},
-                           {1, 4, def.lambda_info, def.width, def.mlp_width},
-                           {1, 8, def.lambda_info, def.width, def.mlp_width},
-                           {4, 12, def.lambda_info, def.width, def.mlp_width},
-                           {def.dt, def.dt2, def.lambda_info, 256, 512}};
-  for (const auto& r : rows) {
-    std::vector<double> mae, w5, spe;
+  for (const auto& [task, preset] : table_cells(a)) {
+    TaskData& d = tasks.at(task);
+    std::map<std::string, std::vector<double>> mae, w5, secs;
     for (int64_t s = 0; s < a.seeds; ++s) {
       set_scores(d, preset, static_cast<uint64_t>(s));
       ground::KslTrainOptions o;
       o.epochs = a.epochs;
       o.seed = static_cast<uint64_t>(s);
+      for (const auto& m : methods) {
+        const Score r = run_method(d, m, o);
+        mae[m].push_back(r.mae);
+        w5[m].push_back(r.within5);
+        secs[m].push_back(r.seconds);
+      }
+    }
+    for (const auto& m : methods)
+      std::printf("| %s | %s | %s | %s | %s | %s |\n", task.c_str(), preset.c_str(), m.c_str(), pm(mae[m]).c_str(),
+                  pm(w5[m], "%.1f").c_str(), pm(secs[m], "%.1f").c_str());
+    std::fflush(stdout);
+    std::string line = "| " + task + " | " + preset + " | " + paired(mae, "ksl-vlm-only", "infoground") + " | " +
+                       paired(mae, "vlm-only", "infoground");
+    if (a.tau2 > 0)
+      line += " | " + paired(mae, tau_name("ksl-vlm-only", a.tau2), tau_name("infoground", a.tau2)) + " | " +
+              paired(mae, "vlm-only", tau_name("infoground", a.tau2));
+    summary.push_back(line + " |");
+  }
+  std::printf("\n### Does the information boost help?\n\nMAE reduction in frames (positive = InfoGround better), "
+              "paired by seed.\n\n| task | preset | ksl-vlm-only − infoground | vlm-only − infoground |");
+  if (a.tau2 > 0) std::printf(" same at τ %g | vlm-only − infoground τ %g |", a.tau2, a.tau2);
+  std::printf("\n|---|---|---|---|%s\n", a.tau2 > 0 ? "---|---|" : "");
+  for (const auto& l : summary) std::printf("%s\n", l.c_str());
+  std::fflush(stdout);
+}
+
+// Does the table's epoch count suffice? The same cell at 200 epochs (the
+// paper's full setting: this row also times it on real demos).
+void convergence(const Args& a, TaskData& d, const std::string& task) {
+  std::printf("\n## Convergence (%s, medium, seed 0, %lld demos)\n\n| method | epochs | MAE (frames) | within ±5 (%%) "
+              "| seconds |\n|---|---|---|---|---|\n",
+              task.c_str(), (long long)a.demos);
+  set_scores(d, "medium", 0);
+  for (const std::string m : {"infoground", "ksl-vlm-only"})
+    for (int64_t e : {a.epochs, int64_t{200}}) {
+      ground::KslTrainOptions o;
+      o.epochs = e;
+      const Score r = run_method(d, m, o);
+      std::printf("| %s | %lld | %.2f | %.1f | %.0f |\n", m.c_str(), (long long)e, r.mae, r.within5, r.seconds);
+      std::fflush(stdout);
+    }
+}
+
+// Where does the information boost itself point? For each concept, the
+// boost term of every trajectory at its true key (normalised) shifted by a
+// common δ frames, over all trajectories at once. If the paper's premise
+// holds on these demos the minimum sits at δ = 0 (or within ±1).
+void landscape(TaskData& d, const std::string& task) {
+  set_scores(d, "medium", 0);  // grounding_features needs scores; only the states are used here
+  const ground::TrajectoryFeatures tf = ground::grounding_features(d.in, -1, LengthStrategy::Interpolate);
+  const ground::KslTrainOptions def{};
+  const int64_t N = tf.N(), K = tf.K();
+  std::printf("\n## Information-boost landscape (%s, %lld demos, T = %lld, Δt %g, Δt' %g)\n\n"
+              "The boost term (mean over state dimensions, variance over all trajectories) with every trajectory's "
+              "key at its true normalised time + δ. The paper's premise is a minimum at δ = 0.\n\n| concept | δ at "
+              "the minimum |",
+              task.c_str(), (long long)N, (long long)tf.T, def.dt, def.dt2);
+  const std::vector<int> deltas = {-8, -6, -4, -2, -1, 0, 1, 2, 4, 6, 8};
+  for (int dl : deltas) std::printf(" δ=%+d |", dl);
+  std::printf("\n|---|---|");
+  for (size_t j = 0; j < deltas.size(); ++j) std::printf("---|");
+  std::printf("\n");
+  torch::NoGradGuard ng;
+  for (int64_t k = 0; k < K; ++k) {
+    auto t = torch::empty({N, 1});
+    for (int64_t i = 0; i < N; ++i)
+      t[i][0] = to_normalized_index(static_cast<double>(d.truth[i][k]), tf.lengths[i], tf.T, LengthStrategy::Interpolate);
+    std::vector<double> v;
+    for (int dl = -8; dl <= 8; ++dl)
+      v.push_back(ground::loss_infoboost(tf.states, t + dl, def.dt, def.dt2).item<double>());
+    const int best = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin()) - 8;
+    std::printf("| %s | %+d |", d.in.spec.concepts[k].event.c_str(), best);
+    for (int dl : deltas) std::printf(" %.3f |", v[dl + 8]);
+    std::printf("\n");
+  }
+  std::fflush(stdout);
+}
+
+void ablation(const Args& a, TaskData& d, const std::string& task) {
+  const std::string preset = "medium";
+  std::printf("\n## Ablation (%s, preset %s, %lld demos, %lld epochs, seeds 0..%lld; λ_i multiplies the information "
+              "boost averaged over state dimensions)\n\n",
+              task.c_str(), preset.c_str(), (long long)d.in.N(), (long long)a.ablation_epochs,
+              (long long)a.seeds - 1);
+  std::printf("| Δt | Δt' | λ_i | τ | width/mlp | MAE (frames) | within ±5 (%%) | s/epoch |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  struct Row {
+    double dt, dt2, li, tau;
+    int64_t width, mlp;
+  };
+  const ground::KslTrainOptions def{};
+  const double t2 = a.tau2 > 0 ? a.tau2 : 100;
+  std::vector<Row> rows = {{def.dt, def.dt2, 0.0, 100, def.width, def.mlp_width},
+                           {def.dt, def.dt2, def.lambda_info, 100, def.width, def.mlp_width},
+                           {def.dt, def.dt2, 1.0, 100, def.width, def.mlp_width},
+                           {def.dt, def.dt2, 3.0, 100, def.width, def.mlp_width},
+                           {1, 4, def.lambda_info, 100, def.width, def.mlp_width},
+                           {1, 4, 1.0, 100, def.width, def.mlp_width},
+                           {4, 12, def.lambda_info, 100, def.width, def.mlp_width},
+                           {4, 12, 1.0, 100, def.width, def.mlp_width},
+                           {def.dt, def.dt2, 0.0, t2, def.width, def.mlp_width},
+                           {def.dt, def.dt2, def.lambda_info, t2, def.width, def.mlp_width},
+                           {def.dt, def.dt2, 1.0, t2, def.width, def.mlp_width},
+                           {def.dt, def.dt2, def.lambda_info, 100, 256, 512}};
+  for (const auto& r : rows) {
+    std::vector<double> mae, w5, spe;
+    for (int64_t s = 0; s < a.seeds; ++s) {
+      set_scores(d, preset, static_cast<uint64_t>(s));
+      ground::KslTrainOptions o;
+      o.epochs = a.ablation_epochs;
+      o.seed = static_cast<uint64_t>(s);
       o.dt = r.dt, o.dt2 = r.dt2, o.lambda_info = r.li, o.width = r.width, o.mlp_width = r.mlp;
-      const Score sc = run_method(d, "infoground", o);
+      const std::string name = r.li > 0 ? "infoground" : "ksl-vlm-only";
+      const Score sc = run_method(d, r.tau == 100 ? name : tau_name(name, r.tau), o);
       mae.push_back(sc.mae);
       w5.push_back(sc.within5);
-      spe.push_back(sc.seconds / static_cast<double>(a.epochs));
+      spe.push_back(sc.seconds / static_cast<double>(a.ablation_epochs));
     }
-    std::printf("| %g | %g | %g | %lld/%lld | %s | %s | %s |\n", r.dt, r.dt2, r.li, (long long)r.width,
+    std::printf("| %g | %g | %g | %g | %lld/%lld | %s | %s | %s |\n", r.dt, r.dt2, r.li, r.tau, (long long)r.width,
                 (long long)r.mlp, pm(mae).c_str(), pm(w5, "%.1f").c_str(), pm(spe, "%.3f").c_str());
     std::fflush(stdout);
   }
@@ -300,17 +413,28 @@ int main(int argc, char** argv) {
     for (const auto& t : a.tasks) std::printf(" %s", t.c_str());
     std::printf(", presets");
     for (const auto& p : a.presets) std::printf(" %s", p.c_str());
-    std::printf("%s\n", a.demos == 1000 && a.epochs == 200 ? " (paper's full setting)" : " (reduced; --full for 1000 demos x 200 epochs)");
+    std::printf("; medium only:");
+    for (const auto& t : a.medium_tasks) std::printf(" %s", t.c_str());
+    std::printf("; ablation %lld demos x %lld epochs\n", (long long)a.ablation_demos, (long long)a.ablation_epochs);
+    if (a.speed) speed(a);  // first: short, and independent of the demos
     std::map<std::string, TaskData> tasks;
-    if (a.table || a.ablation)
-      for (const auto& t : a.tasks) {
-        tasks[t] = load_task(a, t);
+    if (a.table || a.landscape) {
+      std::vector<std::string> all = a.tasks;
+      for (const auto& t : a.medium_tasks) all.push_back(t);
+      for (const auto& t : all) {
+        tasks[t] = load_task(a, t, a.demos);
         std::printf("%s: %lld demos, T %lld..%lld\n", t.c_str(), (long long)tasks[t].in.N(),
                     (long long)tasks[t].T_min, (long long)tasks[t].T_max);
       }
-    if (a.table) grounding_table(a, tasks);
-    if (a.ablation) ablation(a, tasks.at(a.tasks.front()), a.tasks.front());
-    if (a.speed) speed(a);
+      if (a.landscape)
+        for (const auto& t : all) landscape(tasks.at(t), t);
+      if (a.table) grounding_table(a, tasks);
+      if (a.table && a.convergence) convergence(a, tasks.at(a.tasks.front()), a.tasks.front());
+    }
+    if (a.ablation) {
+      TaskData d = load_task(a, a.tasks.front(), a.ablation_demos);
+      ablation(a, d, a.tasks.front());
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_ground: error: %s\n", e.what());
     return 1;

@@ -69,7 +69,11 @@ KslResult infer_ksl(KslNet& net, const TrajectoryFeatures& data) {
         const double t = th[i][k].item<double>();
         const int64_t j = std::clamp<int64_t>(std::llround(t), 0, data.T - 1);
         r.index_normalised[s + i][k] = j;
-        r.index[s + i][k] = to_own_row(static_cast<double>(j), data.T, data.lengths[s + i], data.mode);
+        // Map the continuous soft index, not its rounding at the normalised
+        // length: with interpolation to the shortest demo one normalised
+        // frame spans several of a long demo's frames.
+        r.index[s + i][k] =
+            to_own_row(std::clamp(t, 0.0, static_cast<double>(data.T - 1)), data.T, data.lengths[s + i], data.mode);
         r.soft_index[s + i][k] = t;
         const int64_t a = std::max<int64_t>(0, j - kConfidenceRadius), b = std::min(data.T - 1, j + kConfidenceRadius);
         r.probability[s + i][k] = p[i][k].slice(0, a, b + 1).sum().item<double>();

@@ -3,11 +3,13 @@
 // deterministic for a seed; bad options are rejected.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/runtime.h"
+#include "data/length_normalize.h"
 #include "ground/ksl_trainer.h"
 #include "test_ksl_planted.h"
 
@@ -55,6 +57,29 @@ TEST(KslTrainer, DeterministicForASeed) {
   o.seed = 1;
   auto c = train_ksl(data, o);
   EXPECT_NE(a.history.back().total, c.history.back().total);
+}
+
+// Keys are the continuous soft index mapped to each trajectory's own
+// length, not its rounding at the normalised length: a long trajectory's
+// key can land between the own frames that normalised frames map to.
+TEST(KslTrainer, KeysMapTheContinuousSoftIndex) {
+  ig::Progress::set_quiet(true);
+  ig::set_num_threads(1);
+  auto prob = planted::make(20, 3, 11);
+  auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
+  auto o = quick_options();
+  o.epochs = 5;
+  const auto r = train_ksl(data, o);
+  int off_grid = 0;
+  for (int64_t i = 0; i < data.N(); ++i)
+    for (int64_t k = 0; k < data.K(); ++k) {
+      const double t = r.soft_index[i][k];
+      EXPECT_EQ(r.index[i][k], ig::to_own_row(t, data.T, data.lengths[i], data.mode));
+      EXPECT_EQ(r.index_normalised[i][k], std::llround(t));
+      off_grid += r.index[i][k] != ig::to_own_row(static_cast<double>(r.index_normalised[i][k]), data.T,
+                                                  data.lengths[i], data.mode);
+    }
+  EXPECT_GT(off_grid, 0);  // the planted lengths differ, so some keys fall between grid rows
 }
 
 TEST(KslTrainer, AlternatingSchedule) {

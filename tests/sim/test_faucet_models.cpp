@@ -5,30 +5,17 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <set>
 #include <string>
 
 #include "core/error.h"
 #include "sim/faucet_models.h"
+#include "sim/mujoco_model.h"
 
 using namespace ig::sim;
 
 namespace {
-
-mjModel* load_xml(const std::string& xml) {
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  mj_makeEmptyFileVFS(&vfs, "scene.xml", static_cast<int>(xml.size()));
-  const int i = mj_findFileVFS(&vfs, "scene.xml");
-  std::memcpy(vfs.filedata[i], xml.data(), xml.size());
-  char err[1000] = "";
-  mjModel* m = mj_loadXML("scene.xml", &vfs, err, sizeof(err));
-  mj_deleteVFS(&vfs);
-  EXPECT_NE(m, nullptr) << err;
-  return m;
-}
 
 std::string scene(const FaucetModel& f, double yaw = 0.2) {
   return std::string("<mujoco><compiler angle=\"radian\"/><option timestep=\"0.002\"/><worldbody>"
@@ -37,19 +24,19 @@ std::string scene(const FaucetModel& f, double yaw = 0.2) {
 }
 
 struct Sim {
+  ModelPtr model;
+  DataPtr data;
   mjModel* m;
   mjData* d;
   int joint, qadr, handle, grip;
-  explicit Sim(const FaucetModel& f) : m(load_xml(scene(f))), d(m ? mj_makeData(m) : nullptr) {
+  explicit Sim(const FaucetModel& f)
+      : model(load_model_from_xml(scene(f), "faucet " + f.id)), data(mj_makeData(model.get())), m(model.get()),
+        d(data.get()) {
     joint = mj_name2id(m, mjOBJ_JOINT, "faucet_joint");
     qadr = m->jnt_qposadr[joint];
     handle = mj_name2id(m, mjOBJ_BODY, "faucet_handle");
     grip = mj_name2id(m, mjOBJ_SITE, "handle_grip");
     mj_forward(m, d);
-  }
-  ~Sim() {
-    mj_deleteData(d);
-    mj_deleteModel(m);
   }
   double q() const { return d->qpos[qadr]; }
   // World axis and the tangent of the grip point's circle for increasing q.

@@ -6,29 +6,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <string>
 
 #include "core/error.h"
+#include "sim/mujoco_model.h"
 #include "sim/peg_geometry.h"
 
 using namespace ig::sim;
 
 namespace {
-
-mjModel* load_xml(const std::string& xml) {
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  mj_makeEmptyFileVFS(&vfs, "scene.xml", static_cast<int>(xml.size()));
-  const int i = mj_findFileVFS(&vfs, "scene.xml");
-  std::memcpy(vfs.filedata[i], xml.data(), xml.size());
-  char err[1000] = "";
-  mjModel* m = mj_loadXML("scene.xml", &vfs, err, sizeof(err));
-  mj_deleteVFS(&vfs);
-  EXPECT_NE(m, nullptr) << err;
-  return m;
-}
 
 // A gravity-free scene with the box at the origin (hole along +x, entrance at
 // x = -L) and the peg lying on the hole's axis line, offset by `dy` in y,
@@ -46,9 +33,10 @@ std::string scene(const PegSize& box_size, const PegSize& peg_size, std::array<d
 // Pushes the peg along +x at 5 cm/s (a force servo on its x velocity, 5 N at
 // most) for `seconds` and returns the peg head's x in the hole frame.
 double push_peg(const std::string& xml, double seconds) {
-  mjModel* m = load_xml(xml);
-  if (!m) return NAN;
-  mjData* d = mj_makeData(m);
+  const ModelPtr model = load_model_from_xml(xml, "peg scene");
+  const DataPtr data(mj_makeData(model.get()));
+  mjModel* m = model.get();
+  mjData* d = data.get();
   const int peg = mj_name2id(m, mjOBJ_BODY, "peg");
   const int head = mj_name2id(m, mjOBJ_SITE, "peg_head");
   const int hole = mj_name2id(m, mjOBJ_SITE, "box_hole");
@@ -61,8 +49,6 @@ double push_peg(const std::string& xml, double seconds) {
   mj_forward(m, d);
   // Box frame is the world frame here (identity pose), so only translate.
   const double x = d->site_xpos[3 * head] - d->site_xpos[3 * hole];
-  mj_deleteData(d);
-  mj_deleteModel(m);
   return x;
 }
 
@@ -114,9 +100,10 @@ TEST(PegGeometry, ImpossibleSizesAreOneLineErrors) {
 
 TEST(PegGeometry, PegModelHasItsSizeMassAndHead) {
   const PegSize s{0.1, 0.02, 0.003};
-  mjModel* m = load_xml(std::string("<mujoco><compiler angle=\"radian\"/><worldbody>") +
-                        peg_body_mjcf(s, {0, 0, 0.02}, {1, 0, 0, 0}) + "</worldbody></mujoco>");
-  ASSERT_NE(m, nullptr);
+  const ModelPtr model = load_model_from_xml(std::string("<mujoco><compiler angle=\"radian\"/><worldbody>") +
+                                                 peg_body_mjcf(s, {0, 0, 0.02}, {1, 0, 0, 0}) + "</worldbody></mujoco>",
+                                             "peg model");
+  const mjModel* m = model.get();
   const int peg = mj_name2id(m, mjOBJ_BODY, "peg");
   // Density 1000 over the collision box 2L x 2r x 2r; visual halves add nothing.
   EXPECT_NEAR(m->body_mass[peg], 1000 * 8 * 0.1 * 0.02 * 0.02, 1e-9);
@@ -124,7 +111,6 @@ TEST(PegGeometry, PegModelHasItsSizeMassAndHead) {
   EXPECT_NEAR(m->site_pos[3 * head], 0.1, 1e-12);
   EXPECT_GE(mj_name2id(m, mjOBJ_GEOM, "peg_head"), 0);
   EXPECT_GE(mj_name2id(m, mjOBJ_GEOM, "peg_tail"), 0);
-  mj_deleteModel(m);
 }
 
 TEST(PegGeometry, AlignedPegEntersTheCavityThroughContact) {
