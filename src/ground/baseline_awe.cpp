@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "data/obs_stats.h"
 #include "ground/baselines.h"
 
 namespace ig {
@@ -78,18 +79,9 @@ Keys baseline_awe(const GroundingInput& in, const BaselineOptions& opt) {
   Keys keys = empty_keys(in, "awe", {{"awe_space", opt.awe_space}, {"awe_error", opt.awe_error}});
   // Standardisation over all observations of all trajectories (obs space).
   const int64_t D = in.episodes.front().obs.dim(1);
-  std::vector<double> mean(D, 0), inv(D, 0);
+  ObsStats st;
   if (opt.awe_space == "obs") {
-    std::vector<double> s2(D, 0);
-    double n = 0;
-    for (const auto& ep : in.episodes)
-      for (int64_t t = 0; t < ep.obs.dim(0); ++t, n += 1)
-        for (int64_t d = 0; d < D; ++d) mean[d] += ep.obs.at(t, d), s2[d] += double(ep.obs.at(t, d)) * ep.obs.at(t, d);
-    for (int64_t d = 0; d < D; ++d) {
-      mean[d] /= n;
-      const double var = s2[d] / n - mean[d] * mean[d];
-      inv[d] = var > 1e-12 ? 1 / std::sqrt(var) : 0;
-    }
+    st = obs_stats(in.episodes);
   } else if (D < 28) {
     fail(in.demos_path, "obs", "awe in 'ee' space reads tcp xyz from obs[25..27]; obs has only " + std::to_string(D) +
                                    " dims (use --awe-space obs)");
@@ -105,7 +97,7 @@ Keys baseline_awe(const GroundingInput& in, const BaselineOptions& opt) {
     } else {
       x = Array<float>({L, D});
       for (int64_t t = 0; t < L; ++t)
-        for (int64_t d = 0; d < D; ++d) x.at(t, d) = static_cast<float>((ep.obs.at(t, d) - mean[d]) * inv[d]);
+        for (int64_t d = 0; d < D; ++d) x.at(t, d) = static_cast<float>((ep.obs.at(t, d) - st.mean[d]) * st.inv_std[d]);
     }
     const auto w = awe_waypoints(x, opt.awe_error, gripper_changes(ep));
     // 0 and T are waypoints by construction, not findings: drop them.

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "data/obs_stats.h"
 #include "ground/baselines.h"
 
 namespace ig {
@@ -72,19 +73,7 @@ Keys baseline_uvd(const GroundingInput& in, const BaselineOptions& opt) {
                           {"uvd_min_rise", opt.uvd_min_rise},
                           {"features", emb ? "image_embeddings" : "standardised_obs"}});
   const int64_t D = emb ? in.scores->image_embeddings.dim(2) : in.episodes.front().obs.dim(1);
-  std::vector<double> mean(D, 0), inv(D, 1);
-  if (!emb) {
-    std::vector<double> s2(D, 0);
-    double n = 0;
-    for (const auto& ep : in.episodes)
-      for (int64_t t = 0; t < ep.obs.dim(0); ++t, n += 1)
-        for (int64_t d = 0; d < D; ++d) mean[d] += ep.obs.at(t, d), s2[d] += double(ep.obs.at(t, d)) * ep.obs.at(t, d);
-    for (int64_t d = 0; d < D; ++d) {
-      mean[d] /= n;
-      const double var = s2[d] / n - mean[d] * mean[d];
-      inv[d] = var > 1e-12 ? 1 / std::sqrt(var) : 0;
-    }
-  }
+  const ObsStats st = emb ? ObsStats{} : obs_stats(in.episodes);
   for (int64_t i = 0; i < in.N(); ++i) {
     const Episode& ep = in.episodes[i];
     const int64_t L = ep.length() + 1;
@@ -97,7 +86,7 @@ Keys baseline_uvd(const GroundingInput& in, const BaselineOptions& opt) {
         nrm = nrm > 0 ? 1 / std::sqrt(nrm) : 0;
         for (int64_t d = 0; d < D; ++d) x[t][d] = e[d] * nrm;
       } else {
-        for (int64_t d = 0; d < D; ++d) x[t][d] = (ep.obs.at(t, d) - mean[d]) * inv[d];
+        for (int64_t d = 0; d < D; ++d) x[t][d] = (ep.obs.at(t, d) - st.mean[d]) * st.inv_std[d];
       }
     }
     auto g = uvd_subgoals(x, opt.uvd_smooth, opt.uvd_min_rise);

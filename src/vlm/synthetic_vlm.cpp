@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "data/key_events.h"
+#include "data/obs_stats.h"
 
 namespace ig {
 
@@ -23,29 +24,6 @@ uint64_t mix(uint64_t x) {
 double bump(double t, double centre, double width) {
   const double d = (t - centre) / width;
   return std::exp(-0.5 * d * d);
-}
-
-// Per-dimension mean and std of every observation of every episode: the
-// scale on which "the states look alike" is judged.
-void obs_stats(const std::vector<Episode>& eps, std::vector<double>& mean, std::vector<double>& inv_std) {
-  const int64_t D = eps.front().obs.dim(1);
-  std::vector<double> s(D, 0.0), s2(D, 0.0);
-  double n = 0;
-  for (const auto& ep : eps)
-    for (int64_t t = 0; t < ep.obs.dim(0); ++t, n += 1)
-      for (int64_t d = 0; d < D; ++d) {
-        const double v = ep.obs.at(t, d);
-        s[d] += v;
-        s2[d] += v * v;
-      }
-  mean.assign(D, 0.0);
-  inv_std.assign(D, 0.0);
-  for (int64_t d = 0; d < D; ++d) {
-    mean[d] = s[d] / n;
-    const double var = std::max(0.0, s2[d] / n - mean[d] * mean[d]);
-    // Constant dimensions carry no information about look-alikes.
-    inv_std[d] = var > 1e-12 ? 1.0 / std::sqrt(var) : 0.0;
-  }
 }
 
 // Frames other than the key (and its neighbourhood) whose standardised obs
@@ -130,8 +108,9 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
     pshift[j] = p.para_shift_sd * g01(prng);
   }
 
-  std::vector<double> mean, inv_std;
-  obs_stats(episodes, mean, inv_std);
+  // The scale on which "the states look alike" is judged.
+  const ObsStats st = obs_stats(episodes);
+  const std::vector<double>&mean = st.mean, &inv_std = st.inv_std;
 
   for (int64_t i = 0; i < N; ++i) {
     const Episode& ep = episodes[i];
