@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <random>
 
@@ -14,6 +15,7 @@
 #include "ground/loss_entropy.h"
 #include "ground/loss_infoboost.h"
 #include "ground/loss_order.h"
+#include "ground/off_peak_keys.h"
 #include "ground/soft_index.h"
 
 namespace ig::ground {
@@ -207,6 +209,16 @@ Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGr
                         {"final_loss",
                          {{"total", last.total}, {"comp", last.comp}, {"infoboost", last.info},
                           {"entropy", last.ent}, {"order", last.order}}}};
+  // Stuck concepts (off_peak_keys.h): recorded, and said on stderr.
+  const std::vector<double> off_peak = off_peak_share(data.fc, r.index_normalised);
+  params["training"]["off_peak_share"] = off_peak;
+  for (int k = 0; k < in.K(); ++k)
+    if (off_peak[k] > kStuckShare)
+      std::fprintf(stderr,
+                   "infoground: warning: %s: concept %d (%s): %.0f%% of its keys sit where f^c is under a tenth of "
+                   "its peak, so training had no compatibility gradient there; a lower --logit-scale (e.g. 40) "
+                   "widens f^c (docs/ksl-net.md, \"Stuck concepts\")\n",
+                   method.c_str(), k + 1, in.spec.concepts[k].description.c_str(), 100.0 * off_peak[k]);
   Keys keys = empty_keys(in, method, params);
   for (int64_t i = 0; i < in.N(); ++i)
     for (int k = 0; k < in.K(); ++k) {
