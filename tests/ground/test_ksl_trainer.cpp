@@ -23,6 +23,21 @@ KslTrainOptions quick_options() {
   o.lr = 5e-3;
   return o;
 }
+
+// The small planted set and 5-epoch run that the determinism and
+// index-mapping tests share.
+TrajectoryFeatures small_planted_features() {
+  ig::Progress::set_quiet(true);
+  ig::set_num_threads(1);
+  auto prob = planted::make(20, 3, 11);
+  return build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
+}
+
+KslTrainOptions five_epochs() {
+  auto o = quick_options();
+  o.epochs = 5;
+  return o;
+}
 }  // namespace
 
 TEST(KslTrainer, RecoversPlantedKeysBetterThanVlmArgmax) {
@@ -42,12 +57,8 @@ TEST(KslTrainer, RecoversPlantedKeysBetterThanVlmArgmax) {
 }
 
 TEST(KslTrainer, DeterministicForASeed) {
-  ig::Progress::set_quiet(true);
-  ig::set_num_threads(1);
-  auto prob = planted::make(20, 3, 11);
-  auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
-  auto o = quick_options();
-  o.epochs = 5;
+  const auto data = small_planted_features();
+  auto o = five_epochs();
   auto a = train_ksl(data, o);
   auto b = train_ksl(data, o);
   EXPECT_EQ(a.index, b.index);
@@ -63,13 +74,8 @@ TEST(KslTrainer, DeterministicForASeed) {
 // length, not its rounding at the normalised length: a long trajectory's
 // key can land between the own frames that normalised frames map to.
 TEST(KslTrainer, KeysMapTheContinuousSoftIndex) {
-  ig::Progress::set_quiet(true);
-  ig::set_num_threads(1);
-  auto prob = planted::make(20, 3, 11);
-  auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
-  auto o = quick_options();
-  o.epochs = 5;
-  const auto r = train_ksl(data, o);
+  const auto data = small_planted_features();
+  const auto r = train_ksl(data, five_epochs());
   int off_grid = 0;
   for (int64_t i = 0; i < data.N(); ++i)
     for (int64_t k = 0; k < data.K(); ++k) {
