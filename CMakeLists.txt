@@ -90,7 +90,8 @@ foreach(dir ${test_dirs})
       target_compile_definitions(test_${stage} PRIVATE
         IG_SHARED_DIR="${IG_SHARED_DIR}" IG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         IG_BINARY_DIR="${CMAKE_BINARY_DIR}" IG_PROGRAM="$<TARGET_FILE:infoground>")
-      gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+      # libgomp reads OMP_WAIT_POLICY when it loads (core/runtime.h).
+      gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
     endif()
   endif()
 endforeach()

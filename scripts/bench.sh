@@ -5,6 +5,8 @@
 # Extra arguments for one program: BENCH_ARGS_<name>="..." (e.g.
 # BENCH_ARGS_bench_ground="--full"); they are recorded in the report.
 set -euo pipefail
+# libgomp reads this when it loads; busy-waiting costs LibTorch 1.3-2.8x here.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 build=${1:-build}
 shift || true
 cd "$(dirname "$0")/.."

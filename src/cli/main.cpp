@@ -16,6 +16,7 @@ std::vector<CommandSetup>& command_registry() {
 }  // namespace ig::cli
 
 int main(int argc, char** argv) {
+  ig::ensure_passive_omp(argv);
   ig::tune_malloc();
   CLI::App app{"infoground: ground LLM manipulation concepts to key states in demonstrations, "
                "and train policies guided by them"};

@@ -1,6 +1,9 @@
 #include "core/runtime.h"
 
 #include <malloc.h>
+#include <unistd.h>
+
+#include <cstdlib>
 
 #include <thread>
 
@@ -11,6 +14,12 @@ static int g_threads = 0;
 void tune_malloc() {
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+
+void ensure_passive_omp(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+  execv("/proc/self/exe", argv);  // returns only on failure
 }
 
 void set_num_threads(int n) { g_threads = n; }

@@ -8,6 +8,14 @@ namespace ig {
 // transformer step: 6.5 s -> 2.1 s with this). Raise both thresholds to 1 GiB.
 void tune_malloc();
 
+// libgomp busy-waits by default, which costs LibTorch work 1.3-2.8x on these
+// 2-core machines (same results). libgomp reads OMP_WAIT_POLICY once, when it
+// loads -- before main -- so a program that finds the variable unset sets it
+// to PASSIVE and re-executes itself (/proc/self/exe, same argv) once. A
+// value the user set is kept. Returns only if no re-exec happened (or it
+// failed, which merely leaves the slower default).
+void ensure_passive_omp(char** argv);
+
 // LibTorch defaults to one thread here; the CLI and benchmarks set it
 // explicitly. Stored so non-torch code can read the chosen count.
 void set_num_threads(int n);
