@@ -22,6 +22,24 @@ find_package(Threads REQUIRED)
 find_library(OSMESA_LIB OSMesa REQUIRED)
 find_path(HTTPLIB_INCLUDE httplib.h REQUIRED)
 find_library(PCRE2_LIB pcre2-8 REQUIRED)  # CLIP tokenizer: \p{L} \p{N} classes
+find_package(OpenSSL REQUIRED)  # SHA-256 fingerprints (core/sha256.h)
+
+# `make test-asan` (build-asan/): AddressSanitizer + UndefinedBehaviorSanitizer
+# on everything compiled here; the LibTorch stages are left out there
+# (docs/reliability.md says why).
+option(IG_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(IG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# `make fuzz` (build-fuzz/, clang): coverage instrumentation + ASan/UBSan on
+# everything, and the harnesses of fuzz/.
+option(IG_FUZZ "build the libFuzzer harnesses (clang)" OFF)
+if(IG_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Torch's CMake config adds flags we do not want on non-torch targets; we
 # link it only where a stage needs networks (see ig_stage TORCH).
@@ -50,7 +68,7 @@ function(ig_stage name)
 endfunction()
 
 set(H5_LIBS ${HDF5_CXX_LIBRARIES} ${HDF5_C_LIBRARIES})
-ig_stage(core   DEPS nlohmann_json::nlohmann_json Threads::Threads)
+ig_stage(core   DEPS nlohmann_json::nlohmann_json Threads::Threads OpenSSL::Crypto)
 target_include_directories(ig_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(ig_core PRIVATE IG_DATA_DIR="${CMAKE_SOURCE_DIR}")
 ig_stage(data   DEPS ig_core ${H5_LIBS})
@@ -107,3 +125,7 @@ foreach(b ${bench_srcs})
   add_executable(${bn} ${b})
   target_link_libraries(${bn} PRIVATE ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core benchmark::benchmark)
 endforeach()
+
+if(IG_FUZZ)
+  add_subdirectory(fuzz)
+endif()

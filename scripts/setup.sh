@@ -19,6 +19,8 @@ PACKAGES=(
   libpng-dev              # PNG pictures (docs, CLIP inputs)
   zlib1g-dev              # gzip'd BPE vocabulary
   libpcre2-dev            # CLIP tokenizer's Unicode classes (\p{L}, \p{N})
+  libssl-dev              # SHA-256 fingerprints tying files together (demo .h5/.json pair, scores to their concepts)
+  clang libclang-rt-14-dev  # `make fuzz` (libFuzzer) and `make test-asan`
   python3-h5py            # tests cross-check our HDF5 files with an independent reader (/usr/bin/python3)
 )
 

@@ -6,7 +6,7 @@
 #include "cli/command.h"
 #include "concepts/chat_client.h"
 #include "concepts/llm_concepts.h"
-#include "core/atomic_file.h"
+#include "core/output_claim.h"
 
 namespace {
 
@@ -43,7 +43,7 @@ void setup(CLI::App& app) {
   sub->add_option("--ca-cert", a->endpoint.ca_cert_path,
                   "https: PEM file of CA certificates to trust besides the system's (a private server)");
   sub->callback([a] {
-    { ig::AtomicFile check(a->out); }  // an unwritable --out fails now, not after minutes of LLM calls
+    const ig::OutputClaim claim({{"--out", a->out}}, {});  // an unwritable --out fails now, not after minutes of LLM calls
     ig::ChatClient client(a->endpoint);
     client.on_retry([](const std::string& note) { std::fprintf(stderr, "infoground: %s\n", note.c_str()); });
     const ig::ConceptSpec spec = ig::concepts_from_llm(client, a->request);

@@ -7,6 +7,8 @@
 #include "cli/command.h"
 #include "cli/command_group.h"
 #include "core/error.h"
+#include "core/output_claim.h"
+#include "data/dataset_name.h"
 #include "core/progress.h"
 #include "data/demo_file.h"
 #include "sim/replay.h"
@@ -23,7 +25,11 @@ struct Args {
 void run(const Args& a) {
   const ig::DemoReader r(a.file);
   if (a.episode >= r.size()) ig::fail("--episode", std::to_string(a.episode) + " out of range (file has " + std::to_string(r.size()) + ")");
-  if (!a.render_out.empty() && a.render_out == a.file) ig::fail("--render-out", "must differ from the input file");
+  std::optional<ig::OutputClaim> claim;
+  if (!a.render_out.empty())
+    claim.emplace(std::vector<ig::NamedPath>{{"--render-out", a.render_out},
+                                             {"--render-out (its .json)", ig::demo_json_path(a.render_out)}},
+                  std::vector<ig::NamedPath>{{"FILE", a.file}, {"FILE (its .json)", ig::demo_json_path(a.file)}});
   std::unique_ptr<ig::sim::Env> env = ig::sim::make_env(r.task());
   std::optional<ig::DemoWriter> writer;
   std::optional<ig::sim::RenderOptions> ro;

@@ -6,6 +6,8 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/output_claim.h"
+#include "data/dataset_name.h"
 #include "ground/baselines.h"
 #include "ground/keys_file.h"
 #include "ground/ksl_trainer.h"
@@ -38,6 +40,12 @@ void run(GroundArgs a) {
     if (a.scores.empty()) ig::fail("--scores", "method '" + a.method + "' needs a scores file (infoground score)");
     ig::ground::validate(go.train);
   }
+  // Before the data load and training: an output that is an input, an
+  // unwritable directory or a second run on it fails now, not after minutes.
+  const ig::OutputClaim claim({{"--out", a.out}}, {{"--demos", a.demos},
+                                                   {"--demos (its .json)", ig::demo_json_path(a.demos)},
+                                                   {"--concepts", a.concepts},
+                                                   {"--scores", a.scores}});
   const ig::GroundingInput in = ig::load_grounding_input(a.demos, a.concepts, a.scores);
   ig::Keys keys;
   if (ksl) {
@@ -46,14 +54,23 @@ void run(GroundArgs a) {
     a.baseline.logit_scale = a.logit_scale;
     keys = ig::run_baseline(a.method, in, a.baseline);
   }
+  // Timings vary from run to run; keys.json must not (equal seeds, equal
+  // bytes), so they are printed here and left out of the file.
+  double seconds = -1, per_epoch = -1;
+  if (keys.parameters.contains("training")) {
+    auto& t = keys.parameters["training"];
+    seconds = t.value("seconds", -1.0);
+    per_epoch = t.value("seconds_per_epoch", -1.0);
+    t.erase("seconds");
+    t.erase("seconds_per_epoch");
+  }
   ig::write_keys(a.out, keys);
   std::printf("%s: %lld trajectories x %d concepts -> %s", a.method.c_str(), static_cast<long long>(keys.N()),
               keys.K(), a.out.c_str());
   if (keys.parameters.contains("training")) {
     const auto& t = keys.parameters["training"];
     std::printf(" (T = %lld, %.1f s training, %.3f s/epoch, final loss %.4f)",
-                static_cast<long long>(keys.parameters["normalised_length"].get<int64_t>()),
-                t["seconds"].get<double>(), t["seconds_per_epoch"].get<double>(),
+                static_cast<long long>(keys.parameters["normalised_length"].get<int64_t>()), seconds, per_epoch,
                 t["final_loss"]["total"].get<double>());
   }
   std::printf("\n");

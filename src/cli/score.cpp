@@ -10,6 +10,7 @@
 #include "clip/clip_provider.h"
 #include "concepts/concept_spec.h"
 #include "core/error.h"
+#include "core/output_claim.h"
 #include "data/demo_file.h"
 #include "vlm/provider.h"
 #include "vlm/scores_file.h"
@@ -48,6 +49,10 @@ std::unique_ptr<ig::CompatibilityProvider> make_provider(const ScoreArgs& a) {
 }
 
 void run(const ScoreArgs& a) {
+  const ig::OutputClaim claim({{"--out", a.out}},
+                              {{"--demos", a.demos}, {"--demos (its .json)", ig::demo_json_path(a.demos)},
+                               {"--concepts", a.concepts}, {"--from", a.from}, {"--weights", a.clip.weights},
+                               {"--vocab", a.clip.vocab}});
   const ig::ConceptSpec spec = ig::read_concept_spec(a.concepts);
   const ig::DemoReader demos(a.demos);
   if (demos.size() == 0) ig::fail(a.demos, "episodes", "the demo file has no episodes");
@@ -62,6 +67,7 @@ void run(const ScoreArgs& a) {
   ig::Scores s = provider->compute(demos, spec);
   s.demos = a.demos;
   s.concepts = a.concepts;
+  s.concepts_fingerprint = ig::concept_fingerprint(spec);
   if (a.logit_scale > 0) s.logit_scale = a.logit_scale;
   ig::validate_scores_against(s, a.out, demos, spec);
   ig::write_scores(a.out, s);

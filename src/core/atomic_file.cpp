@@ -30,6 +30,7 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   if (!fs::is_directory(d)) fail(target_, "", "output directory " + d + " does not exist");
   if (access(d.c_str(), W_OK) != 0) fail(target_, "", "output directory " + d + " is not writable");
   temp_ = (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(getpid()))).string();
+  remove_ = std::make_unique<RemoveOnInterrupt>(temp_);
 }
 
 AtomicFile::~AtomicFile() {
@@ -40,6 +41,7 @@ void AtomicFile::commit() {
   if (std::rename(temp_.c_str(), target_.c_str()) != 0)
     fail(target_, "", std::string("cannot move finished file into place: ") + std::strerror(errno));
   committed_ = true;
+  remove_.reset();
 }
 
 void write_text_atomic(const std::string& path, const std::string& text) {

@@ -1,8 +1,13 @@
 #pragma once
 // Outputs are written to a temporary file next to the target and renamed
 // into place only when complete, so a failed or interrupted run never leaves
-// a half-written file under the final name.
+// a half-written file under the final name. The temporary file is also
+// removed on SIGINT/SIGTERM (core/interrupt.h); after a SIGKILL the next run
+// on the same output removes it (core/output_claim.h).
+#include <memory>
 #include <string>
+
+#include "core/interrupt.h"
 
 namespace ig {
 
@@ -22,6 +27,7 @@ class AtomicFile {
  private:
   std::string target_, temp_;
   bool committed_ = false;
+  std::unique_ptr<RemoveOnInterrupt> remove_;
 };
 
 // Whole-file helpers built on AtomicFile.

@@ -53,6 +53,8 @@ struct DemoReader::Impl {
   std::vector<std::string> trajectory_groups() const;
   void load_json(const std::vector<std::string>& groups);
   TrajectoryLayout validate(const std::string& group) const;
+  void check_pair() const;
+  void check_episode_length(size_t i) const;
   Array<float> read_env_states(hid_t g, const TrajectoryLayout& L) const;
 };
 
@@ -100,6 +102,36 @@ void DemoReader::Impl::load_json(const std::vector<std::string>& groups) {
     if (std::find(groups.begin(), groups.end(), g) == groups.end())
       fail(json_path, field + ".episode_id", "no group " + g + " in " + path);
   }
+}
+
+// Files we wrote carry the same pair id in the .h5 (root attribute) and the
+// .json (data/demo_writer.cpp); ManiSkill2's carry none. A difference means
+// the two come from different runs (a kill between the two renames, or a
+// file copied over one of them).
+void DemoReader::Impl::check_pair() const {
+  const std::string h5_id = h5::read_string_attribute(file.get(), "pair_id", path);
+  std::string json_id;
+  if (meta.contains("pair_id")) {
+    if (!meta["pair_id"].is_string()) fail(json_path, "pair_id", "expected a string");
+    json_id = meta["pair_id"].get<std::string>();
+  }
+  if (h5_id != json_id)
+    fail(json_path, "pair_id",
+         "is '" + json_id + "' but " + path + " has '" + h5_id +
+             "': the .h5 and .json come from different runs (write them again together)");
+}
+
+// Each episode's JSON elapsed_steps (when given) is its number of actions.
+void DemoReader::Impl::check_episode_length(size_t i) const {
+  const auto& je = meta["episodes"][i];
+  if (!je.contains("elapsed_steps")) return;
+  const std::string field = "episodes[" + std::to_string(i) + "].elapsed_steps";
+  if (!je["elapsed_steps"].is_number_integer()) fail(json_path, field, "expected an integer");
+  const int64_t steps = je["elapsed_steps"].get<int64_t>();
+  if (steps != trajs[i].length)
+    fail(json_path, field,
+         "is " + std::to_string(steps) + " but " + path + " " + trajs[i].group + " has " +
+             std::to_string(trajs[i].length) + " actions (the .h5 and .json do not belong together)");
 }
 
 TrajectoryLayout DemoReader::Impl::validate(const std::string& group) const {
@@ -207,7 +239,11 @@ DemoReader::DemoReader(const std::string& h5_path) {
   const std::vector<std::string> groups = m.trajectory_groups();
   if (groups.empty()) fail(m.path, "", "contains no trajectories (no traj_<id> groups)");
   m.load_json(groups);
-  for (const auto& ep : m.meta["episodes"]) m.trajs.push_back(m.validate("traj_" + std::to_string(ep["episode_id"].get<int64_t>())));
+  m.check_pair();
+  for (const auto& ep : m.meta["episodes"]) {
+    m.trajs.push_back(m.validate("traj_" + std::to_string(ep["episode_id"].get<int64_t>())));
+    m.check_episode_length(m.trajs.size() - 1);
+  }
   impl_ = std::move(impl);
 }
 

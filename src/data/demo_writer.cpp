@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_file.h"
+#include "core/sha256.h"
 #include "core/version.h"
 #include "data/demo_file.h"
 #include "data/h5_io.h"
@@ -72,12 +73,8 @@ DemoWriter::DemoWriter(const std::string& h5_path, const nlohmann::json& env_inf
   impl->env_info = env_info;
   impl->h5_tmp = std::make_unique<AtomicFile>(h5_path);
   impl->json_tmp = std::make_unique<AtomicFile>(impl->json_path);
-  // STRONG close: H5Fclose really closes (and flushes) the file even if a
-  // handle were still open, so commit() never renames a half-flushed file.
-  h5::Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
-  H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG);
-  impl->file = h5::Handle(H5Fcreate(impl->h5_tmp->temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()));
-  if (!impl->file.valid()) fail(h5_path, "", "cannot create HDF5 file (" + h5::last_error_detail() + ")");
+  // STRONG close (h5::create_file): commit() never renames a half-flushed file.
+  impl->file = h5::create_file(impl->h5_tmp->temp_path(), h5_path);
   h5::write_int_attribute(impl->file.get(), "version", kDemoFormatVersion, h5_path);
   impl_ = std::move(impl);
 }
@@ -153,19 +150,26 @@ void DemoWriter::commit() {
   Impl& m = *impl_;
   if (m.committed) fail(m.h5_path, "", "commit called twice");
   if (m.episodes.empty()) fail(m.h5_path, "", "no episodes to write (a demo file needs at least one)");
-  if (H5Fclose(m.file.release()) < 0) fail(m.h5_path, "", "cannot close HDF5 file (" + h5::last_error_detail() + ")");
   nlohmann::json j = {{"version", kDemoFormatVersion},
                       {"dataset", fs::path(m.h5_path).stem().string()},
                       {"env_info", m.env_info},
                       {"commit_info", {{"program", "infoground"}, {"version", INFOGROUND_VERSION}}}};
   for (const auto& [k, v] : m.extra.items()) j[k] = v;
   j["episodes"] = m.episodes;
+  // The pair id ties the .h5 to this very .json (the readers compare them):
+  // a hash of the JSON's content, so equal runs still give equal bytes.
+  const std::string pair_id = sha256_hex(j.dump()).substr(0, 32);
+  j["pair_id"] = pair_id;
+  h5::write_string_attribute(m.file.get(), "pair_id", pair_id, m.h5_path);
+  h5::close_file(m.file, m.h5_path);
   {
     std::ofstream out(m.json_tmp->temp_path(), std::ios::binary);
     out << j.dump(2) << "\n";
     out.flush();
     if (!out) fail(m.json_path, "", "write failed");
   }
+  // Two renames cannot be one atomic step; a reader that comes between them,
+  // or after a kill there, finds pair ids that differ and says so.
   m.h5_tmp->commit();
   m.json_tmp->commit();
   m.committed = true;

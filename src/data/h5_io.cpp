@@ -189,6 +189,21 @@ Handle bool_type() {
   return t;
 }
 
+Handle create_file(const std::string& path, const std::string& file) {
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+  H5Pset_obj_track_times(fcpl.get(), 0);
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG);
+  Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
+  if (!f.valid()) fail_h5(file, "", "cannot create HDF5 file");
+  return f;
+}
+
+void close_file(Handle& f, const std::string& file) {
+  if (!f.valid()) return;
+  if (H5Fclose(f.release()) < 0) fail_h5(file, "", "cannot finish writing the HDF5 file (disk full?)");
+}
+
 Handle create_group(hid_t loc, const std::string& name, const std::string& file) {
   Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
   H5Pset_obj_track_times(gcpl.get(), 0);
@@ -220,6 +235,44 @@ void write_int_attribute(hid_t loc, const std::string& name, int64_t value, cons
   Handle space(H5Screate(H5S_SCALAR));
   Handle attr(H5Acreate2(loc, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT));
   if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_INT64, &value) < 0) fail_h5(file, name, "cannot write attribute");
+}
+
+void write_string_attribute(hid_t loc, const std::string& name, const std::string& value, const std::string& file) {
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle type(H5Tcopy(H5T_C_S1));
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  Handle attr(H5Acreate2(loc, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  const char* p = value.c_str();
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), &p) < 0) fail_h5(file, name, "cannot write attribute");
+}
+
+std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& file) {
+  if (H5Aexists(loc, name.c_str()) <= 0) {
+    H5Eclear2(H5E_DEFAULT);
+    return "";
+  }
+  Handle attr(H5Aopen(loc, name.c_str(), H5P_DEFAULT));
+  Handle type(H5Aget_type(attr.get()));
+  Handle space(H5Aget_space(attr.get()));
+  if (!attr.valid() || H5Tget_class(type.get()) != H5T_STRING || H5Sget_simple_extent_npoints(space.get()) != 1)
+    fail(file, "attribute " + name, "expected one string");
+  if (H5Tis_variable_str(type.get()) > 0) {
+    Handle mem(H5Tcopy(H5T_C_S1));
+    H5Tset_size(mem.get(), H5T_VARIABLE);
+    char* p = nullptr;
+    if (H5Aread(attr.get(), mem.get(), &p) < 0 || p == nullptr) fail_h5(file, "attribute " + name, "cannot read");
+    std::string v(p);
+    H5free_memory(p);
+    return v;
+  }
+  const size_t n = H5Tget_size(type.get());
+  if (n == 0 || n > (1u << 20)) fail(file, "attribute " + name, "string of unreasonable size");
+  std::string v(n, '\0');
+  Handle mem(H5Tcopy(H5T_C_S1));
+  H5Tset_size(mem.get(), n);
+  if (H5Aread(attr.get(), mem.get(), v.data()) < 0) fail_h5(file, "attribute " + name, "cannot read");
+  v.erase(std::find(v.begin(), v.end(), '\0'), v.end());
+  return v;
 }
 
 int64_t storage_bytes(hid_t dataset) { return static_cast<int64_t>(H5Dget_storage_size(dataset)); }

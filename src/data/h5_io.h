@@ -79,6 +79,13 @@ Handle bool_type();
 
 // Writes. Objects are created without modification times so that the same
 // content always gives the same bytes (deterministic output files).
+// A new file (truncating): root group without times, STRONG close degree so
+// H5Fclose really flushes and closes it even if a handle were still open.
+Handle create_file(const std::string& path, const std::string& file);
+// Closes a file made by create_file and reports a failed flush (disk full)
+// as ig::Error. On failure the library's copy of the file is torn down all
+// the same, so nothing is left for HDF5's exit handler to flush again.
+void close_file(Handle& f, const std::string& file);
 Handle create_group(hid_t loc, const std::string& name, const std::string& file);
 struct DatasetOptions {
   std::vector<int64_t> chunk;  // empty: contiguous
@@ -88,6 +95,9 @@ void write_dataset(hid_t loc, const std::string& name, hid_t mem_type, hid_t fil
                    const std::vector<int64_t>& shape, const void* data, const std::string& file,
                    const DatasetOptions& opt = {});
 void write_int_attribute(hid_t loc, const std::string& name, int64_t value, const std::string& file);
+void write_string_attribute(hid_t loc, const std::string& name, const std::string& value, const std::string& file);
+// "" if absent; ig::Error if present but not a string.
+std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& file);
 // Bytes the dataset occupies in the file (after compression).
 int64_t storage_bytes(hid_t dataset);
 

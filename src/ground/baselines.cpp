@@ -40,6 +40,7 @@ GroundingInput load_grounding_input(const std::string& demos_path, const std::st
     std::vector<int64_t> lengths;
     for (const auto& ep : in.episodes) lengths.push_back(ep.length());
     validate_scores_against(*in.scores, scores_path, lengths, in.spec.K(), in.spec.M());
+    check_scores_concepts(*in.scores, scores_path, in.spec, concepts_path);
   }
   return in;
 }

@@ -10,9 +10,11 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_claim.h"
 #include "core/progress.h"
 #include "data/demo_file.h"
 #include "sim/expert.h"
+#include "sim/generation_state.h"
 
 namespace fs = std::filesystem;
 
@@ -48,7 +50,8 @@ void check_options(const GenerationOptions& opt) {
 // Attempts run by workers, consumed in k order by the single writer.
 class AttemptQueue {
  public:
-  AttemptQueue(int64_t window) : window_(window) {}
+  // Attempts start at `first` (a resumed run continues where parts end).
+  AttemptQueue(int64_t window, int64_t first) : next_(first), consumed_(first), window_(window) {}
 
   // Next attempt index for a worker, or -1 when done. Blocks while the
   // worker would run more than `window` attempts ahead of the writer.
@@ -107,18 +110,49 @@ SeedSchedule seed_schedule(const GenerationOptions& opt) {
   return s;
 }
 
+namespace {
+
+// Kept episodes per resumable part: a kill loses at most this many.
+constexpr int64_t kPartEpisodes = 10;
+
+// Every option that changes the output (not --workers, which does not).
+nlohmann::json job_of(const GenerationOptions& opt) {
+  nlohmann::json render = nullptr;
+  if (opt.render) render = {{"width", opt.render->width}, {"height", opt.render->height}, {"camera", opt.render->camera}};
+  return {{"task", opt.task},   {"num", opt.num},     {"seed", opt.seed},
+          {"style", opt.style}, {"split", opt.split}, {"render", render},
+          {"max_attempts_per_demo", opt.max_attempts_per_demo}};
+}
+
+}  // namespace
+
 GenerationResult generate_demos(const GenerationOptions& opt) {
   check_options(opt);
   const auto start = std::chrono::steady_clock::now();
   const SeedSchedule schedule = seed_schedule(opt);
   GenerationResult res;
   res.h5_path = (fs::path(opt.out_dir) / (demo_dataset_name(opt.render.has_value()) + ".h5")).string();
+  const OutputClaim claim({{"--out", res.h5_path}, {"--out", demo_json_path(res.h5_path)}}, {});
   nlohmann::json info = env_info(opt.task);
-  DemoWriter writer(res.h5_path, info);
+  GenerationState state(res.h5_path, job_of(opt));
   int64_t max_attempts = opt.num * opt.max_attempts_per_demo;
   if (!schedule.configs.empty()) max_attempts = std::min<int64_t>(max_attempts, schedule.configs.size());
 
-  AttemptQueue queue(4 * static_cast<int64_t>(opt.workers));
+  // Episodes and statistics of the parts a killed run left.
+  const int64_t first = state.next_attempt();
+  for (const auto& s : schedule.styles) res.styles[s];
+  for (int64_t k = 0; k < first; ++k) ++res.styles[schedule.style_at(k)].tried;
+  for (const auto& part : state.parts()) {
+    const DemoReader r(part.h5_path);
+    for (const auto& e : r.meta()["episodes"]) ++res.styles[e.value("style", std::string())].succeeded;
+  }
+  res.attempts = first;
+  res.episodes = state.episodes();
+  if (first > 0)
+    std::fprintf(stderr, "infoground: demos generate: resuming with %lld of %lld demonstrations already made\n",
+                 static_cast<long long>(res.episodes), static_cast<long long>(opt.num));
+
+  AttemptQueue queue(4 * static_cast<int64_t>(opt.workers), first);
   std::vector<std::thread> workers;
   for (int w = 0; w < opt.workers; ++w)
     workers.emplace_back([&] {
@@ -141,12 +175,25 @@ GenerationResult generate_demos(const GenerationOptions& opt) {
     }
   } joiner{queue, workers};
 
-  for (const auto& s : schedule.styles) res.styles[s];
   Progress progress("demos " + opt.task, opt.num, "demo");
-  for (int64_t k = 0; res.episodes < opt.num; ++k) {
-    if (k >= max_attempts)
+  progress.advance(res.episodes);
+  std::unique_ptr<DemoWriter> part;
+  int64_t part_first = first;
+  auto close_part = [&](int64_t end) {
+    part->set_meta("attempts", {{"first", part_first}, {"end", end}});
+    const int64_t n = part->size();
+    part->commit();
+    state.add({state.part_path(part_first), part_first, end, n});
+    part.reset();
+    part_first = end;
+  };
+  for (int64_t k = first; res.episodes < opt.num; ++k) {
+    if (k >= max_attempts) {
+      part.reset();
+      state.remove();  // the same options would fail the same way
       fail("demos generate", "expert succeeded only " + std::to_string(res.episodes) + " times in " +
                                  std::to_string(k) + " attempts; giving up (no output written)");
+    }
     ExpertRun run = queue.wait_for(k);
     StyleStats& st = res.styles[schedule.style_at(k)];
     ++st.tried;
@@ -157,10 +204,21 @@ GenerationResult generate_demos(const GenerationOptions& opt) {
     run.episode.episode_seed = static_cast<int64_t>(schedule.seed_at(k));
     run.episode.style = schedule.style_at(k);
     if (opt.render) run.episode.camera = opt.render->camera;
-    writer.append(run.episode);
+    if (!part) part = std::make_unique<DemoWriter>(state.part_path(part_first), info);
+    part->append(run.episode);
+    if (part->size() == kPartEpisodes || res.episodes == opt.num) close_part(k + 1);
     progress.advance();
   }
   progress.finish();
+  queue.stop();
+
+  // The final file, always assembled from the parts (resumed or not: the
+  // same bytes).
+  DemoWriter writer(res.h5_path, info);
+  for (const auto& p : state.parts()) {
+    const DemoReader r(p.h5_path);
+    for (int64_t i = 0; i < r.size(); ++i) writer.append(r.read(i, /*with_frames=*/true));
+  }
 
   nlohmann::json styles = nlohmann::json::object();
   for (const auto& [name, st] : res.styles)
@@ -176,6 +234,7 @@ GenerationResult generate_demos(const GenerationOptions& opt) {
                                  {"render", render},
                                  {"styles", styles}});
   writer.commit();
+  state.remove();
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/sha256.h"
 #include "data/h5_lock.h"
 
 namespace ig {
@@ -50,10 +51,17 @@ std::vector<int32_t> read_ints(const H5::H5File& f, const std::string& name, con
   return v;
 }
 
+// Objects without modification times: equal scores give equal bytes.
+H5::DSetCreatPropList untimed() {
+  H5::DSetCreatPropList p;
+  H5Pset_obj_track_times(p.getId(), 0);
+  return p;
+}
+
 void write_floats(H5::H5File& f, const std::string& name, const Array<float>& a) {
   std::vector<hsize_t> d(a.shape.begin(), a.shape.end());
   H5::DataSpace sp(static_cast<int>(d.size()), d.data());
-  H5::DataSet ds = f.createDataSet(name, H5::PredType::IEEE_F32LE, sp);
+  H5::DataSet ds = f.createDataSet(name, H5::PredType::IEEE_F32LE, sp, untimed());
   ds.write(a.data.data(), H5::PredType::NATIVE_FLOAT);
 }
 
@@ -176,6 +184,25 @@ void validate_scores_against(const Scores& s, const std::string& where, const De
   validate_scores_against(s, where, lengths, spec.K(), spec.M());
 }
 
+std::string concept_fingerprint(const ConceptSpec& spec) {
+  nlohmann::json texts = nlohmann::json::array();
+  for (const auto& c : spec.concepts) {
+    nlohmann::json one = {c.description};
+    for (const auto& p : c.paraphrases) one.push_back(p);
+    texts.push_back(std::move(one));
+  }
+  return sha256_hex(texts.dump());
+}
+
+void check_scores_concepts(const Scores& s, const std::string& where, const ConceptSpec& spec,
+                           const std::string& spec_path) {
+  if (s.concepts_fingerprint.empty() || s.concepts_fingerprint == concept_fingerprint(spec)) return;
+  fail(where, "concepts_fingerprint",
+       "the scores were computed with another concept spec than " + spec_path +
+           " (its texts or their order differ" + (s.concepts.empty() ? "" : "; they name " + s.concepts) +
+           "): score again with this spec");
+}
+
 void write_scores(const std::string& path, const Scores& s) {
   validate_scores(s, path);
   AtomicFile out(path);
@@ -183,12 +210,14 @@ void write_scores(const std::string& path, const Scores& s) {
     const auto lock = h5_lock();
     H5::Exception::dontPrint();
     try {
-      H5::H5File f(out.temp_path(), H5F_ACC_TRUNC);
+      H5::FileCreatPropList fcpl;
+      H5Pset_obj_track_times(fcpl.getId(), 0);  // the root group's times
+      H5::H5File f(out.temp_path(), H5F_ACC_TRUNC, fcpl);
       write_floats(f, "scores", s.scores);
       {
         hsize_t n = s.lengths.size();
         H5::DataSpace sp(1, &n);
-        H5::DataSet ds = f.createDataSet("lengths", H5::PredType::STD_I32LE, sp);
+        H5::DataSet ds = f.createDataSet("lengths", H5::PredType::STD_I32LE, sp, untimed());
         ds.write(s.lengths.data(), H5::PredType::NATIVE_INT32);
       }
       if (!s.image_embeddings.empty()) write_floats(f, "image_embeddings", s.image_embeddings);
@@ -198,6 +227,7 @@ void write_scores(const std::string& path, const Scores& s) {
       write_num_attr<double>(f, "logit_scale", H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE, s.logit_scale);
       write_str_attr(f, "demos", s.demos);
       write_str_attr(f, "concepts", s.concepts);
+      if (!s.concepts_fingerprint.empty()) write_str_attr(f, "concepts_fingerprint", s.concepts_fingerprint);
       write_str_attr(f, "preset", s.preset);
       write_num_attr<int64_t>(f, "seed", H5::PredType::STD_I64LE, H5::PredType::NATIVE_INT64, s.seed);
       write_num_attr<int32_t>(f, "frame_stride", H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32, s.frame_stride);
@@ -228,6 +258,7 @@ Scores read_scores(const std::string& path) {
       s.logit_scale = read_num_attr(f, "logit_scale", 100.0, path);
       s.demos = read_str_attr(f, "demos", "", path);
       s.concepts = read_str_attr(f, "concepts", "", path);
+      s.concepts_fingerprint = read_str_attr(f, "concepts_fingerprint", "", path);
       s.preset = read_str_attr(f, "preset", "", path);
       s.seed = static_cast<int64_t>(read_num_attr(f, "seed", -1, path));
       s.frame_stride = static_cast<int>(read_num_attr(f, "frame_stride", 1, path));

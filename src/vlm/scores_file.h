@@ -27,6 +27,7 @@ struct Scores {
   double logit_scale = 100.0;     // tau used by f^c (CLIP: 100)
   std::string demos;              // demo file the scores were computed for
   std::string concepts;           // concept spec they were computed for
+  std::string concepts_fingerprint;  // concept_fingerprint() of that spec ("" in files from before it)
   std::string preset;             // synthetic preset ("" otherwise)
   int64_t seed = -1;              // synthetic seed (-1 if not applicable)
   int frame_stride = 1;           // VLM run on every s-th frame, the rest linearly interpolated
@@ -58,6 +59,16 @@ void validate_scores_against(const Scores& s, const std::string& where, const st
 // Same, reading episode lengths from `demos`.
 void validate_scores_against(const Scores& s, const std::string& where, const DemoReader& demos,
                              const ConceptSpec& spec);
+
+// SHA-256 of every text of the spec, in order (each description followed by
+// its paraphrases). Scores carry the fingerprint of the spec they were
+// computed with: the same K and M with other or reordered texts give
+// silently wrong groundings otherwise.
+std::string concept_fingerprint(const ConceptSpec& spec);
+// ig::Error if the scores carry a fingerprint and it is not the spec's
+// (scores from files without one are accepted).
+void check_scores_concepts(const Scores& s, const std::string& where, const ConceptSpec& spec,
+                           const std::string& spec_path);
 
 void write_scores(const std::string& path, const Scores& s);  // atomic; validates first
 Scores read_scores(const std::string& path);                    // validate_scores applied

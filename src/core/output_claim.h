@@ -1,0 +1,37 @@
+#pragma once
+// What every command does first for the files it will write, before any
+// work: refuse an output that is one of its inputs (writing it would destroy
+// the input), check the output's directory is writable, and take the output
+// lock (core/output_lock.h) for the whole run. Holding the lock, it also
+// removes temporary files a killed earlier run left (.NAME.tmp.<pid>).
+#include <string>
+#include <vector>
+
+#include "core/output_lock.h"
+
+namespace ig {
+
+struct NamedPath {
+  std::string flag;  // the option that names it, e.g. "--out", "--demos"
+  std::string path;
+};
+
+class OutputClaim {
+ public:
+  // outputs: the files the run writes (an .h5 and its .json count as two);
+  // the lock is taken on the first. Inputs with an empty path are skipped.
+  // Throws ig::Error naming the option and the file.
+  OutputClaim(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs);
+
+ private:
+  OutputLock lock_;
+};
+
+// True if a and b name the same file (also through links or "./" spellings);
+// either may not exist yet.
+bool same_file(const std::string& a, const std::string& b);
+
+// Removes .NAME.tmp.* beside `target` (call only while holding its lock).
+void remove_stale_temporaries(const std::string& target);
+
+}  // namespace ig

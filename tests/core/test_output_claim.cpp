@@ -1,0 +1,104 @@
+// Output claims (core/output_claim.h, core/output_lock.h): an output that is
+// an input is refused, a second writer on one output is refused (also in
+// another process), and a killed holder leaves no stale lock.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <functional>
+#include <fstream>
+
+#include "core/error.h"
+#include "core/output_claim.h"
+
+namespace fs = std::filesystem;
+
+static fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("ig_claim_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+static std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ig::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(OutputClaim, SameFileSeesThroughSpellingsAndLinks) {
+  const auto d = scratch("same");
+  const std::string a = (d / "a.h5").string();
+  std::ofstream(a) << "x";
+  fs::create_symlink(a, d / "link.h5");
+  EXPECT_TRUE(ig::same_file(a, (d / "." / "a.h5").string()));
+  EXPECT_TRUE(ig::same_file(a, (d / "link.h5").string()));
+  EXPECT_TRUE(ig::same_file((d / "new.h5").string(), (d / "sub" / ".." / "new.h5").string()));
+  EXPECT_FALSE(ig::same_file(a, (d / "b.h5").string()));
+}
+
+TEST(OutputClaim, AnOutputThatIsAnInputIsRefused) {
+  const auto d = scratch("input");
+  const std::string demos = (d / "demos.h5").string();
+  std::ofstream(demos) << "precious";
+  const std::string e = error_of([&] { ig::OutputClaim c({{"--out", (d / "." / "demos.h5").string()}}, {{"--demos", demos}}); });
+  EXPECT_NE(e.find("--out"), std::string::npos) << e;
+  EXPECT_NE(e.find("--demos"), std::string::npos) << e;
+  std::ifstream in(demos);
+  std::string content;
+  in >> content;
+  EXPECT_EQ(content, "precious");
+  EXPECT_EQ(error_of([&] { ig::OutputClaim c({{"--out", (d / "x.h5").string()}}, {{"--demos", demos}, {"--from", ""}}); }), "");
+}
+
+TEST(OutputClaim, MissingOrUnwritableDirectoryIsRefused) {
+  EXPECT_NE(error_of([] { ig::OutputClaim c({{"--out", "/nonexistent_ig_dir/x.json"}}, {}); }).find("does not exist"),
+            std::string::npos);
+  const auto d = scratch("dir");
+  EXPECT_NE(error_of([&] { ig::OutputClaim c({{"--out", d.string()}}, {}); }).find("names a directory"), std::string::npos);
+}
+
+TEST(OutputClaim, ASecondWriterIsRefusedAndTheLockIsGoneAfterwards) {
+  const auto d = scratch("twice");
+  const std::string out = (d / "keys.json").string();
+  {
+    ig::OutputClaim first({{"--out", out}}, {});
+    EXPECT_TRUE(fs::exists(ig::lock_path_for(out)));
+    const std::string e = error_of([&] { ig::OutputClaim second({{"--out", out}}, {}); });
+    EXPECT_NE(e.find("another infoground run is writing this output (pid " + std::to_string(getpid()) + ")"),
+              std::string::npos)
+        << e;
+  }
+  EXPECT_FALSE(fs::exists(ig::lock_path_for(out)));
+  EXPECT_EQ(error_of([&] { ig::OutputClaim again({{"--out", out}}, {}); }), "");
+}
+
+TEST(OutputClaim, AKilledHolderLeavesNoLockAndItsTemporariesAreRemoved) {
+  const auto d = scratch("killed");
+  const std::string out = (d / "scores.h5").string();
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  if (child == 0) {
+    ig::OutputClaim c({{"--out", out}}, {});
+    std::ofstream((d / ".scores.h5.tmp.99999").string()) << "half";
+    (void)!write(ready[1], "x", 1);
+    pause();
+    _exit(0);
+  }
+  char c;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  // While the child holds it, this process is refused.
+  EXPECT_NE(error_of([&] { ig::OutputClaim c2({{"--out", out}}, {}); }).find("pid " + std::to_string(child)),
+            std::string::npos);
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  EXPECT_TRUE(fs::exists(d / ".scores.h5.tmp.99999"));
+  EXPECT_EQ(error_of([&] { ig::OutputClaim c3({{"--out", out}}, {}); }), "");
+  EXPECT_FALSE(fs::exists(d / ".scores.h5.tmp.99999"));  // the stale temporary went with the new claim
+}
