@@ -4,6 +4,7 @@
 // SIGTERM exit 130 and 143 (core/interrupt.h).
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 
@@ -29,10 +30,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("infoground ") + INFOGROUND_VERSION);
   app.require_subcommand(1);
   bool quiet = false;
-  int threads = 0;
+  int threads = ig::kDefaultThreads;
   app.add_flag("-q,--quiet", quiet, "no progress output");
   // CLI::NonNegativeNumber would print its range as a 309-digit number.
-  app.add_option("--threads", threads, "worker threads (default: all cores)")
+  app.add_option("--threads", threads,
+                 "worker threads (default 2 on every machine, so the same command gives the same bytes; 0: all cores)")
       ->check(CLI::Validator(
           [](const std::string& v) {
             int n = -1;
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
           "N"));
   app.parse_complete_callback([&] {
     ig::Progress::set_quiet(quiet);
-    if (threads > 0) ig::set_num_threads(threads);
+    ig::set_num_threads(threads);
   });
   for (auto& setup : ig::cli::command_registry()) setup(app);
   try {
@@ -53,8 +55,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "infoground: error: %s (see --help)\n", what.c_str());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "infoground: error: %s\n", e.what());
-    return 1;
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    std::fprintf(stderr, "infoground: error: %s\n", what.c_str());
+    // Unwinding has already removed our temporary files and locks. Skip the
+    // static destructors: after a failed close (disk full) HDF5's C++
+    // library would tear down the half-closed file at exit and crash.
+    std::fflush(nullptr);
+    std::_Exit(1);
   }
   return 0;
 }

@@ -9,7 +9,7 @@
 
 namespace ig {
 
-static int g_threads = 0;
+static int g_threads = kDefaultThreads;
 
 void tune_malloc() {
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
@@ -22,12 +22,11 @@ void ensure_passive_omp(char** argv) {
   execv("/proc/self/exe", argv);  // returns only on failure
 }
 
-void set_num_threads(int n) { g_threads = n; }
-
-int num_threads() {
-  if (g_threads > 0) return g_threads;
+void set_num_threads(int n) {
   const unsigned hc = std::thread::hardware_concurrency();
-  return hc > 0 ? static_cast<int>(hc) : 1;
+  g_threads = n > 0 ? n : (hc > 0 ? static_cast<int>(hc) : 1);
 }
+
+int num_threads() { return g_threads; }
 
 }  // namespace ig

@@ -18,7 +18,14 @@ void ensure_passive_omp(char** argv);
 
 // LibTorch defaults to one thread here; the CLI and benchmarks set it
 // explicitly. Stored so non-torch code can read the chosen count.
-void set_num_threads(int n);
-int num_threads();  // defaults to std::thread::hardware_concurrency()
+//
+// The default is a fixed number, not "all cores": LibTorch's results (CLIP
+// embeddings, KSL-Net training) change in the last bits with the thread
+// count (measured: KSL-Net losses differ from the 6th digit between 1 and 2
+// threads), so a machine-dependent default would make the same command
+// write different bytes on different machines. docs/reliability.md.
+constexpr int kDefaultThreads = 2;
+void set_num_threads(int n);  // n <= 0: all cores
+int num_threads();            // kDefaultThreads unless set
 
 }  // namespace ig

@@ -30,6 +30,23 @@ herr_t keep_innermost(unsigned n, const H5E_error2_t* err, void* out) {
   return 0;
 }
 
+// HDF5's write errors span lines ("file write failed: time = ...\n,
+// filename = ..., errno = 28, error message = 'No space left on device',
+// ..."): keep what a user needs, on one line.
+std::string one_line(std::string s) {
+  const std::string tag = "error message = '";
+  const size_t at = s.find(tag);
+  if (at != std::string::npos) {
+    const size_t end = s.find('\'', at + tag.size());
+    const size_t colon = s.find(':');
+    const std::string head = colon != std::string::npos && colon < at ? s.substr(0, colon) + ": " : "";
+    s = head + s.substr(at + tag.size(), end == std::string::npos ? std::string::npos : end - at - tag.size());
+  }
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
 [[noreturn]] void fail_h5(const std::string& file, const std::string& where, const std::string& what) {
   std::string detail = last_error_detail();
   fail(file, where, detail.empty() ? what : what + " (" + detail + ")");
@@ -43,7 +60,7 @@ std::string last_error_detail() {
   std::string s;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost, &s);
   H5Eclear2(H5E_DEFAULT);
-  return s;
+  return one_line(s);
 }
 
 bool link_exists(hid_t loc, const std::string& name) {
