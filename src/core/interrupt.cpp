@@ -17,6 +17,9 @@ struct Slot {
   char path[kPathMax];
 };
 Slot g_slots[kMaxRemoveOnInterrupt];
+// A progress bar may be mid-line on a terminal: end it first (learnt at
+// install time; isatty is not async-signal-safe).
+bool g_stderr_tty = false;
 
 void write_all(const char* s) {
   size_t n = std::strlen(s);
@@ -34,14 +37,16 @@ extern "C" void on_interrupt(int sig) {
   if (once.exchange(true)) return;
   for (auto& s : g_slots)
     if (s.state.load() == 2) ::unlink(s.path);
-  write_all(sig == SIGINT ? "\ninfoground: interrupted (SIGINT); unfinished output removed, exit 130\n"
-                          : "\ninfoground: terminated (SIGTERM); unfinished output removed, exit 143\n");
+  if (g_stderr_tty) write_all("\n");
+  write_all(sig == SIGINT ? "infoground: interrupted (SIGINT); unfinished output removed, exit 130\n"
+                          : "infoground: terminated (SIGTERM); unfinished output removed, exit 143\n");
   ::_exit(128 + sig);
 }
 
 }  // namespace
 
 void install_interrupt_handlers() {
+  g_stderr_tty = isatty(2) != 0;
   struct sigaction sa;
   std::memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_interrupt;

@@ -85,6 +85,7 @@ void DemoReader::Impl::load_json(const std::vector<std::string>& groups) {
   if (!fs::exists(json_path)) fail(json_path, "", "missing (every demo .h5 needs the .json of the same name)");
   meta = read_json(json_path);
   if (!meta.is_object()) fail(json_path, "", "expected a JSON object");
+  check_pair();  // first: a pair from two runs explains every later mismatch
   const auto& env_info = require(meta, "env_info", json_path);
   if (!env_info.is_object()) fail(json_path, "env_info", "expected an object");
   if (!require(env_info, "env_id", json_path).is_string()) fail(json_path, "env_info.env_id", "expected a string");
@@ -239,7 +240,6 @@ DemoReader::DemoReader(const std::string& h5_path) {
   const std::vector<std::string> groups = m.trajectory_groups();
   if (groups.empty()) fail(m.path, "", "contains no trajectories (no traj_<id> groups)");
   m.load_json(groups);
-  m.check_pair();
   for (const auto& ep : m.meta["episodes"]) {
     m.trajs.push_back(m.validate("traj_" + std::to_string(ep["episode_id"].get<int64_t>())));
     m.check_episode_length(m.trajs.size() - 1);

@@ -101,7 +101,7 @@ struct GroundInputs : Workspace {
   GroundInputs(const std::string& name) : Workspace(name) {
     ig::toy::write_toy_demos(*this / "demos.h5", 12);
     fs::copy_file(kConcepts, *this / "concepts.json");
-    const CliRun s = run(score("scores.h5"));
+    const CliRun s = run(score(*this / "scores.h5"));
     EXPECT_EQ(s.code, 0) << s.err;
   }
   std::string score(const std::string& out) const {
@@ -119,8 +119,8 @@ struct GroundInputs : Workspace {
 TEST(Reliability, CommandLineMistakesAreOneLineAndExit1) {
   Workspace ws("cli");
   expect_one_line_error(ws.run("demos generate --task PickCube --out " + ws / "d"), "--num");
-  expect_one_line_error(ws.run("score --no-such-flag"), "--no-such-flag");
-  expect_one_line_error(ws.run("no-such-command"), "no-such-command");
+  expect_one_line_error(ws.run("score --demos a.h5 --concepts c.json --out s.h5 --no-such-flag"), "--no-such-flag");
+  expect_one_line_error(ws.run("no-such-command"), "subcommand");
   const CliRun t = ws.run("--threads -1 demos info x.h5");
   expect_one_line_error(t, "--threads");
   EXPECT_LT(t.err.size(), 200u) << t.err;

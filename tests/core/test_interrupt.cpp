@@ -78,7 +78,7 @@ TEST(Interrupt, SigintRemovesUnfinishedFilesAndExits130) {
   const Outcome o = interrupt_child(d, SIGINT);
   EXPECT_EQ(o.exit_code, 130);
   EXPECT_NE(o.err.find("interrupted (SIGINT)"), std::string::npos) << o.err;
-  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 2) << o.err;  // a fresh line, then the message
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
   EXPECT_EQ(names_in(d), std::vector<std::string>{"finished.json"});  // no temporary, no lock
 }
 
