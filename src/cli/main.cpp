@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
                "and train policies guided by them"};
   app.set_version_flag("--version", std::string("infoground ") + INFOGROUND_VERSION);
   app.require_subcommand(1);
+  // Global options (--threads, -q) may also follow the subcommand.
+  app.fallthrough();
   bool quiet = false;
   int threads = 0;
   app.add_flag("-q,--quiet", quiet, "no progress output");

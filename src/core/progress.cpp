@@ -46,7 +46,12 @@ std::string Progress::render_line(bool bar) const {
   std::snprintf(buf, sizeof buf, "%lld/%lld %s (%.1f %s/s, elapsed %s, ETA %s)", (long long)done_,
                 (long long)total_, unit_.c_str(), rate, unit_.c_str(), fmt_time(el).c_str(),
                 fmt_time(eta).c_str());
-  return head + buf;
+  return head + buf + (note_.empty() ? "" : ", " + note_);
+}
+
+void Progress::set_note(std::string note) {
+  std::lock_guard<std::mutex> lock(mu_);
+  note_ = std::move(note);
 }
 
 void Progress::draw(bool final) {

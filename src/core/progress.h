@@ -14,6 +14,9 @@ class Progress {
   Progress(std::string label, int64_t total, std::string unit = "it");
   ~Progress();
   void advance(int64_t n = 1);  // thread-safe
+  // Text shown after the counts (e.g. "loss 0.0123, 812 samples/s");
+  // thread-safe, shown from the next redraw.
+  void set_note(std::string note);
   void finish();                // prints the final line once
   // Disable all output (tests, --quiet).
   static void set_quiet(bool quiet);
@@ -22,7 +25,7 @@ class Progress {
 
  private:
   void draw(bool final);
-  std::string label_, unit_;
+  std::string label_, unit_, note_;
   int64_t total_, done_ = 0;
   std::chrono::steady_clock::time_point start_, last_print_;
   bool tty_, finished_ = false;

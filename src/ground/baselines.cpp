@@ -82,7 +82,7 @@ std::vector<int64_t> assign_in_order(const std::vector<int64_t>& candidates, int
 }
 
 std::vector<std::string> baseline_names() {
-  return {"vlm-only", "clip-threshold", "awe", "uvd", "last-state", "manual-rules"};
+  return {"vlm-only", "clip-threshold", "awe", "uvd", "last-state", "manual-rules", "oracle"};
 }
 
 bool is_baseline(const std::string& method) {
@@ -98,6 +98,7 @@ Keys run_baseline(const std::string& method, const GroundingInput& in, const Bas
   if (method == "uvd") return baseline_uvd(in, opt);
   if (method == "last-state") return baseline_last_state(in, opt);
   if (method == "manual-rules") return baseline_manual_rules(in, opt);
+  if (method == "oracle") return baseline_oracle(in, opt);
   std::string known;
   for (const auto& n : baseline_names()) known += (known.empty() ? "" : ", ") + n;
   fail("--method", "unknown baseline '" + method + "' (baselines: " + known + ")");

@@ -8,6 +8,8 @@
 //                   if the scores file has them, else standardised obs)
 //   last-state      every concept at T
 //   manual-rules    CoTPC rules from the flags (method.md §4)
+//   oracle          the ground truth: the concept spec's events (what
+//                   ground-eval compares against), for policies on perfect keys
 // ("all-states" is a policy-side baseline with no K key states: skipped.)
 // The KSL-Net "Only-VLM" ablation lives with KSL-Net (ground/).
 #include <optional>
@@ -71,6 +73,7 @@ Keys baseline_awe(const GroundingInput& in, const BaselineOptions& opt);
 Keys baseline_uvd(const GroundingInput& in, const BaselineOptions& opt);
 Keys baseline_last_state(const GroundingInput& in, const BaselineOptions& opt);
 Keys baseline_manual_rules(const GroundingInput& in, const BaselineOptions& opt);
+Keys baseline_oracle(const GroundingInput& in, const BaselineOptions& opt);
 
 // Helpers with their own tests.
 // AWE: indices of the fewest waypoints (always including 0 and T) such that

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace ig::test {
@@ -23,6 +24,35 @@ inline ProgramRun run_program(const std::string& args) {
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
   const int status = pclose(p);
   return {WEXITSTATUS(status), out};
+}
+
+}  // namespace ig::test
+
+namespace ig::test {
+
+struct ProgramRunSplit {
+  int code;
+  std::string out, err;  // stdout and stderr, apart
+};
+
+// As run_program, with stdout and stderr kept apart (through files next to
+// `scratch`, removed afterwards).
+inline ProgramRunSplit run_program_split(const std::string& args, const std::string& scratch) {
+  const std::string out = scratch + ".stdout", err = scratch + ".stderr";
+  const std::string cmd = std::string(IG_PROGRAM) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::string s;
+    if (FILE* f = std::fopen(p.c_str(), "rb")) {
+      std::array<char, 4096> buf{};
+      size_t n;
+      while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) s.append(buf.data(), n);
+      std::fclose(f);
+    }
+    std::remove(p.c_str());
+    return s;
+  };
+  return {WEXITSTATUS(status), slurp(out), slurp(err)};
 }
 
 }  // namespace ig::test

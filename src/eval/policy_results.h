@@ -1,0 +1,38 @@
+#pragma once
+// results.json, the output of `policy eval` (docs/format-policy.md): one
+// model checkpoint on one split, every episode's outcome and the summary.
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "eval/rollout.h"
+
+namespace ig::eval {
+
+constexpr int kResultsVersion = 1;
+
+struct ModelInfo {
+  std::string dir, arch, keys_method, keys_file, schedule;
+  int64_t train_seed = 0, step = 0;
+};
+
+struct PolicyResults {
+  std::string task, split;
+  ModelInfo model;
+  int64_t envs = 0, max_steps = 0;
+  uint64_t seed = 0;
+  std::vector<EpisodeOutcome> episodes;
+  RolloutTiming timing;  // not part of the outcome: differs between runs
+
+  double success_rate() const;
+  std::map<std::string, double> subtask_rates() const;
+};
+
+nlohmann::json to_json(const PolicyResults& r);
+PolicyResults results_from_json(const nlohmann::json& j, const std::string& where);
+void write_results(const std::string& path, const PolicyResults& r);  // atomic
+PolicyResults read_results(const std::string& path);                  // errors name file and field
+
+}  // namespace ig::eval

@@ -1,0 +1,186 @@
+#include "eval/success_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace ig::eval {
+
+std::string method_label(const ModelInfo& m) {
+  if (m.arch == "bc") return "BC";
+  if (m.arch == "dt") return "DT";
+  return "CoTPC (" + (m.keys_method.empty() ? std::string("?") : m.keys_method) + ")";
+}
+
+namespace {
+
+// A column: which task and split, and which rate (success or a sub-task).
+struct Column {
+  std::string label, task, split, rate;  // rate: "success" or a sub-task name
+};
+
+double rate_of(const PolicyResults& r, const std::string& rate) {
+  if (rate == "success") return r.success_rate();
+  const auto s = r.subtask_rates();
+  const auto it = s.find(rate);
+  return it == s.end() ? NAN : it->second;
+}
+
+TableCell summarise(const std::vector<double>& v) {
+  TableCell c;
+  c.n = static_cast<int>(v.size());
+  if (v.empty()) return c;
+  for (double x : v) c.mean += x;
+  c.mean /= static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0;
+    for (double x : v) ss += (x - c.mean) * (x - c.mean);
+    c.spread = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return c;
+}
+
+// The paper's method order; methods not named come after, alphabetically.
+std::vector<std::string> order_rows(std::set<std::string> present, const std::vector<std::string>& preferred) {
+  std::vector<std::string> rows;
+  for (const auto& p : preferred)
+    if (present.erase(p)) rows.push_back(p);
+  rows.insert(rows.end(), present.begin(), present.end());
+  return rows;
+}
+
+SuccessTable build(const std::string& title, const std::vector<Column>& cols,
+                   const std::vector<const PolicyResults*>& runs,
+                   const std::function<std::string(const PolicyResults&)>& row_of,
+                   const std::vector<std::string>& preferred) {
+  SuccessTable t;
+  t.title = title;
+  std::set<std::string> present;
+  for (const auto* r : runs) {
+    const auto row = row_of(*r);
+    if (row.empty()) continue;
+    for (const auto& c : cols)
+      if (c.task == r->task && c.split == r->split) present.insert(row);
+  }
+  t.rows = order_rows(present, preferred);
+  for (const auto& c : cols) t.columns.push_back(c.label);
+  for (const auto& row : t.rows) {
+    std::vector<TableCell> cells;
+    for (const auto& c : cols) {
+      std::vector<double> v;
+      for (const auto* r : runs)
+        if (r->task == c.task && r->split == c.split && row_of(*r) == row) {
+          const double x = rate_of(*r, c.rate);
+          if (std::isfinite(x)) v.push_back(100.0 * x);
+        }
+      cells.push_back(summarise(v));
+    }
+    t.cells.push_back(cells);
+  }
+  return t;
+}
+
+}  // namespace
+
+std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& results, bool all_checkpoints) {
+  // One run per (model directory, split): its newest checkpoint unless all are wanted.
+  std::map<std::pair<std::string, std::string>, int64_t> newest;
+  for (const auto& r : results) {
+    auto& s = newest[{r.model.dir, r.split}];
+    s = std::max(s, r.model.step);
+  }
+  std::vector<const PolicyResults*> runs;
+  for (const auto& r : results)
+    if (all_checkpoints || r.model.step == newest[{r.model.dir, r.split}]) runs.push_back(&r);
+
+  const std::vector<Column> seen = {{"PickCube", "PickCube", "seen", "success"},
+                                    {"StackCube", "StackCube", "seen", "success"},
+                                    {"TurnFaucet", "TurnFaucet", "seen", "success"},
+                                    {"Peg grasp", "PegInsertionSide", "seen", "grasp"},
+                                    {"Peg align", "PegInsertionSide", "seen", "align"},
+                                    {"Peg insert", "PegInsertionSide", "seen", "success"}};
+  const std::vector<Column> unseen = {{"PickCube", "PickCube", "unseen", "success"},
+                                      {"StackCube", "StackCube", "unseen", "success"},
+                                      {"Faucet unseen", "TurnFaucet", "unseen", "success"},
+                                      {"Faucet zero-shot", "TurnFaucet", "zero-shot", "success"},
+                                      {"Peg grasp", "PegInsertionSide", "unseen", "grasp"},
+                                      {"Peg align", "PegInsertionSide", "unseen", "align"},
+                                      {"Peg insert", "PegInsertionSide", "unseen", "success"}};
+  const std::vector<std::string> method_order = {"BC", "DT", "CoTPC (manual-rules)", "CoTPC (infoground)",
+                                                 "CoTPC (oracle)"};
+  auto by_method = [](const PolicyResults& r) { return method_label(r.model); };
+  auto by_keys = [](const PolicyResults& r) { return r.model.arch == "cotpc" ? r.model.keys_method : std::string(); };
+  const std::vector<std::string> key_order = {"all-states", "last-state", "manual-rules", "awe", "uvd",
+                                              "clip-threshold", "vlm-only", "ksl-vlm-only", "infoground", "oracle"};
+  auto vlm_only = [](const PolicyResults& r) {
+    if (r.model.arch != "cotpc") return std::string();
+    if (r.model.keys_method == "vlm-only") return std::string("VLM argmax");
+    if (r.model.keys_method == "ksl-vlm-only") return std::string("VLM + KSL-Net, no boost");
+    if (r.model.keys_method == "infoground") return std::string("VLM + KSL-Net + MIB (InfoGround)");
+    return std::string();
+  };
+  std::vector<Column> both;
+  for (const auto* cs : {&seen, &unseen})
+    for (const auto& c : *cs)
+      if (c.rate == "success" && c.task != "TurnFaucet")
+        both.push_back({c.label + " " + c.split, c.task, c.split, c.rate});
+  both.push_back({"Faucet seen", "TurnFaucet", "seen", "success"});
+  both.push_back({"Faucet unseen", "TurnFaucet", "unseen", "success"});
+  return {
+      build("Table 1: success % on seen configurations", seen, runs, by_method, method_order),
+      build("Table 2: success % on unseen configurations (TurnFaucet also zero-shot)", unseen, runs, by_method,
+            method_order),
+      build("Table 3: CoTPC success % by key-state source, seen", seen, runs, by_keys, key_order),
+      build("Table 4: CoTPC on VLM grounding without and with the information boost", both, runs, vlm_only,
+            {"VLM argmax", "VLM + KSL-Net, no boost", "VLM + KSL-Net + MIB (InfoGround)"}),
+  };
+}
+
+std::string format_markdown(const std::vector<SuccessTable>& tables) {
+  std::string s;
+  for (const auto& t : tables) {
+    if (t.rows.empty()) continue;
+    s += "### " + t.title + "\n\n| method |";
+    for (const auto& c : t.columns) s += " " + c + " |";
+    s += "\n|---|";
+    for (size_t i = 0; i < t.columns.size(); ++i) s += "---|";
+    s += "\n";
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      s += "| " + t.rows[r] + " |";
+      for (const auto& c : t.cells[r]) {
+        char b[64];
+        if (c.n == 0)
+          std::snprintf(b, sizeof b, " – |");
+        else
+          std::snprintf(b, sizeof b, " %.1f ± %.1f (n %d) |", c.mean, c.spread, c.n);
+        s += b;
+      }
+      s += "\n";
+    }
+    s += "\n";
+  }
+  if (s.empty()) s = "(no results match any table)\n";
+  return s;
+}
+
+nlohmann::json tables_to_json(const std::vector<SuccessTable>& tables) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& t : tables) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      nlohmann::json cells = nlohmann::json::object();
+      for (size_t c = 0; c < t.columns.size(); ++c) {
+        const auto& cell = t.cells[r][c];
+        if (cell.n > 0) cells[t.columns[c]] = {{"mean", cell.mean}, {"spread", cell.spread}, {"n", cell.n}};
+      }
+      rows.push_back({{"method", t.rows[r]}, {"cells", cells}});
+    }
+    out.push_back({{"title", t.title}, {"columns", t.columns}, {"rows", rows}});
+  }
+  return out;
+}
+
+}  // namespace ig::eval

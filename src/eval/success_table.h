@@ -1,0 +1,41 @@
+#pragma once
+// The paper's success tables from results.json files (policy.md,
+// Reported numbers), mean ± spread over the runs in each cell:
+//   Table 1  methods x tasks, seen (Pick, Stack, Faucet, Peg grasp/align/insert)
+//   Table 2  methods x tasks, unseen (Pick, Stack, Faucet unseen, Faucet
+//            zero-shot, Peg grasp/align/insert)
+//   Table 3  CoTPC by key-state source (last-state, manual-rules, vlm-only,
+//            awe, uvd, infoground, oracle, ...), seen
+//   Table 4  CoTPC on VLM grounding without and with the information boost
+//            (vlm-only, ksl-vlm-only, infoground), seen and unseen
+// A method is "BC", "DT" or "CoTPC (<keys method>)". A run is one
+// (model directory, split); by default its newest evaluated checkpoint
+// counts, with all_checkpoints every evaluated checkpoint of it does.
+// Spread is the sample standard deviation over runs (0 for one run); n is
+// shown with every cell.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "eval/policy_results.h"
+
+namespace ig::eval {
+
+struct TableCell {
+  double mean = 0, spread = 0;  // success %, 0..100
+  int n = 0;                    // runs averaged
+};
+
+struct SuccessTable {
+  std::string title;
+  std::vector<std::string> columns, rows;
+  std::vector<std::vector<TableCell>> cells;  // [row][column]; n == 0: no result
+};
+
+std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& results, bool all_checkpoints = false);
+
+std::string method_label(const ModelInfo& m);
+std::string format_markdown(const std::vector<SuccessTable>& tables);
+nlohmann::json tables_to_json(const std::vector<SuccessTable>& tables);
+
+}  // namespace ig::eval

@@ -1,0 +1,157 @@
+#include "policy/checkpoint.h"
+
+#include <zlib.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/json_file.h"
+
+namespace fs = std::filesystem;
+
+namespace ig::policy {
+
+namespace {
+
+std::string path_in(const std::string& dir, const std::string& name) { return (fs::path(dir) / name).string(); }
+
+std::string meta_name(int64_t step) {
+  char b[64];
+  std::snprintf(b, sizeof b, "checkpoint_%06lld.json", static_cast<long long>(step));
+  return b;
+}
+
+struct FileDigest {
+  int64_t bytes = 0;
+  uint32_t crc = 0;
+};
+
+FileDigest digest(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) fail(path, "weights", "cannot be opened");
+  FileDigest d;
+  uLong crc = crc32(0L, Z_NULL, 0);
+  std::vector<char> buf(1 << 20);
+  while (f) {
+    f.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    const auto n = f.gcount();
+    if (n <= 0) break;
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(buf.data()), static_cast<uInt>(n));
+    d.bytes += n;
+  }
+  d.crc = static_cast<uint32_t>(crc);
+  return d;
+}
+
+}  // namespace
+
+std::string checkpoint_weights_name(int64_t step) {
+  char b[64];
+  std::snprintf(b, sizeof b, "checkpoint_%06lld.pt", static_cast<long long>(step));
+  return b;
+}
+
+void save_checkpoint(const std::string& dir, PolicyNetwork& net, torch::optim::Optimizer* optimizer,
+                     nlohmann::json meta) {
+  ensure_writable_dir(dir);
+  const int64_t step = meta.at("step").get<int64_t>();
+  const std::string weights = path_in(dir, checkpoint_weights_name(step));
+  {
+    AtomicFile out(weights);
+    torch::serialize::OutputArchive root, model, optim;
+    net.module().save(model);
+    root.write("model", model);
+    if (optimizer) {
+      optimizer->save(optim);
+      root.write("optimizer", optim);
+      root.write("torch_rng", at::detail::getDefaultCPUGenerator().get_state());
+    }
+    root.save_to(out.temp_path());
+    out.commit();
+  }
+  const FileDigest d = digest(weights);
+  meta["version"] = kCheckpointVersion;
+  meta["kind"] = "policy-checkpoint";
+  meta["weights"] = checkpoint_weights_name(step);
+  meta["weights_bytes"] = d.bytes;
+  meta["weights_crc32"] = d.crc;
+  const std::string text = meta.dump(1) + "\n";
+  write_text_atomic(path_in(dir, meta_name(step)), text);
+  write_text_atomic(path_in(dir, "latest.json"), text);
+}
+
+nlohmann::json read_checkpoint_meta(const std::string& dir, int64_t step) {
+  const std::string name = step < 0 ? "latest.json" : meta_name(step);
+  const std::string path = path_in(dir, name);
+  if (!fs::exists(path)) {
+    if (step < 0) fail(path, "file", "no policy model here (infoground policy train writes DIR/latest.json)");
+    fail(path, "file", "no checkpoint at step " + std::to_string(step) + " in " + dir);
+  }
+  const nlohmann::json m = read_json(path);
+  if (!m.is_object() || m.value("kind", "") != "policy-checkpoint")
+    fail(path, "kind", "not a policy checkpoint (expected \"policy-checkpoint\")");
+  if (m.value("version", 0) != kCheckpointVersion)
+    fail(path, "version", "unsupported version (this program reads " + std::to_string(kCheckpointVersion) + ")");
+  for (const char* f : {"step", "weights", "weights_bytes", "weights_crc32", "config", "task"})
+    if (!m.contains(f)) fail(path, f, "missing");
+  policy_config_from_json(m.at("config"), path);  // validates
+  return m;
+}
+
+std::vector<int64_t> checkpoint_steps(const std::string& dir) {
+  std::vector<int64_t> steps;
+  if (!fs::is_directory(dir)) return steps;
+  const std::regex re("checkpoint_([0-9]+)\\.json");
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string n = e.path().filename().string();
+    if (std::regex_match(n, m, re)) steps.push_back(std::stoll(m[1]));
+  }
+  std::sort(steps.begin(), steps.end());
+  return steps;
+}
+
+void load_checkpoint(const std::string& dir, const nlohmann::json& meta, PolicyNetwork& net,
+                     torch::optim::Optimizer* optimizer) {
+  const std::string weights = path_in(dir, meta.at("weights").get<std::string>());
+  if (!fs::exists(weights)) fail(weights, "weights", "missing (the checkpoint's metadata names it)");
+  const FileDigest d = digest(weights);
+  const auto bytes = meta.at("weights_bytes").get<int64_t>();
+  if (d.bytes != bytes)
+    fail(weights, "weights", "truncated or altered: " + std::to_string(d.bytes) + " bytes, the metadata says " +
+                                 std::to_string(bytes));
+  if (d.crc != meta.at("weights_crc32").get<uint32_t>())
+    fail(weights, "weights", "corrupted: its CRC-32 differs from the metadata's");
+  try {
+    torch::serialize::InputArchive root, model;
+    root.load_from(weights);
+    root.read("model", model);
+    net.module().load(model);
+    if (optimizer) {
+      torch::serialize::InputArchive optim;
+      root.read("optimizer", optim);
+      optimizer->load(optim);
+      torch::Tensor rng;
+      root.read("torch_rng", rng);
+      at::Generator gen = at::detail::getDefaultCPUGenerator();  // a handle on the global generator
+      gen.set_state(rng);
+    }
+  } catch (const c10::Error& e) {
+    fail(weights, "weights", std::string("LibTorch cannot read it: ") + e.what_without_backtrace());
+  }
+}
+
+LoadedPolicy load_policy(const std::string& dir, int64_t step) {
+  LoadedPolicy p;
+  p.meta = read_checkpoint_meta(dir, step);
+  p.net = std::make_unique<PolicyNetwork>(policy_config_from_json(p.meta.at("config"), dir));
+  load_checkpoint(dir, p.meta, *p.net, nullptr);
+  p.net->module().eval();
+  return p;
+}
+
+}  // namespace ig::policy

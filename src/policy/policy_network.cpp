@@ -1,0 +1,59 @@
+#include "policy/policy_network.h"
+
+namespace ig::policy {
+
+PolicyNetwork::PolicyNetwork(const PolicyConfig& c) : cfg_(c) {
+  validate(c);
+  if (c.is_transformer())
+    cotpc_ = Cotpc(c);
+  else
+    bc_ = Bc(c);
+}
+
+torch::nn::Module& PolicyNetwork::module() {
+  if (cotpc_) return *cotpc_;
+  return *bc_;
+}
+
+int64_t PolicyNetwork::parameter_count() const {
+  int64_t n = 0;
+  for (const auto& p : (cotpc_ ? cotpc_->parameters() : bc_->parameters())) n += p.numel();
+  return n;
+}
+
+int64_t PolicyNetwork::parameter_count_without_global_table() const {
+  return cotpc_ ? cotpc_->parameter_count_without_global_table() : parameter_count();
+}
+
+WindowBatch PolicyNetwork::sample(WindowSampler& sampler) const {
+  return cfg_.is_transformer() ? sampler.windows(cfg_.batch) : sampler.steps(cfg_.batch);
+}
+
+PolicyLosses PolicyNetwork::loss(const WindowBatch& b) {
+  PolicyLosses l;
+  if (!cfg_.is_transformer()) {
+    l.action = torch::mse_loss(bc_->forward(b.states), b.actions);
+    l.total = l.action;
+    return l;
+  }
+  const auto out = cotpc_->forward(b.states, b.actions, b.timesteps, b.key_cutoff);
+  const int64_t B = b.states.size(0), L = b.states.size(1);
+  const auto mask = (torch::arange(L, torch::kLong).unsqueeze(0) < b.lengths.unsqueeze(1)).to(torch::kFloat);
+  const auto per_step = (out.actions - b.actions).pow(2).mean(-1);  // [B, L]
+  l.action = (per_step * mask).sum() / static_cast<double>(B * L);
+  l.total = l.action;
+  if (cfg_.uses_keys()) {
+    l.key = torch::mse_loss(out.key_states, b.key_states);
+    l.total = l.total + cfg_.key_loss_weight * l.key;
+  }
+  return l;
+}
+
+torch::Tensor PolicyNetwork::act(const torch::Tensor& states, const torch::Tensor& actions,
+                                 const torch::Tensor& timesteps) {
+  torch::NoGradGuard no_grad;
+  if (!cfg_.is_transformer()) return bc_->forward(states.select(1, states.size(1) - 1));
+  return cotpc_->forward_last(states, actions, timesteps).actions.squeeze(1);
+}
+
+}  // namespace ig::policy

@@ -1,0 +1,163 @@
+// `infoground policy train | eval | table` and `ground --method oracle`, run
+// as the real program on real simulated demos: a tiny end-to-end pipeline,
+// resume after SIGKILL, and every bad input giving exit 1, one line on
+// stderr and no output file.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "../policy/policy_test_data.h"
+#include "core/json_file.h"
+#include "eval/policy_results.h"
+#include "policy/checkpoint.h"
+#include "program_run.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+class PolicyCli : public ::testing::Test {
+ protected:
+  static inline fs::path dir;
+  static inline ig::test::PolicyTestData data;
+  // A tiny configuration: seconds per run on 2 cores.
+  static inline const std::string tiny =
+      " --schedule demo --steps 8 --batch 4 --checkpoint-every 4 --embed 32 --layers 1 --heads 4 --context 20";
+  static void SetUpTestSuite() {
+    dir = fs::path(IG_BINARY_DIR) / "test_tmp" / ("policy_cli_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    data = ig::test::policy_test_data();
+    ASSERT_EQ(run("policy train --demos " + data.demos + " --keys " + data.keys + " --arch cotpc --out " + p("m") + tiny)
+                  .code,
+              0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir); }
+  static std::string p(const std::string& f) { return (dir / f).string(); }
+  static ig::test::ProgramRunSplit run(const std::string& args) {
+    return ig::test::run_program_split("--quiet --threads 1 " + args, p("run"));
+  }
+  // Exit 1, one line naming `needle`, nothing at `out`.
+  static void expect_error(const std::string& args, const std::string& needle, const std::string& out) {
+    const auto r = run(args);
+    EXPECT_EQ(r.code, 1) << args << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  static std::string train(const std::string& extra) { return "policy train --demos " + data.demos + " " + extra; }
+  static std::string eval(const std::string& extra) { return "policy eval --model " + p("m") + " " + extra; }
+};
+
+}  // namespace
+
+TEST_F(PolicyCli, OracleKeysAreTheGroundTruth) {
+  const auto r = run("ground --method oracle --demos " + data.demos + " --concepts " + data.concepts + " --out " +
+                     p("oracle.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto e = run("ground-eval --json --keys " + p("oracle.json") + " --demos " + data.demos);
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto j = nlohmann::json::parse(e.out);
+  EXPECT_EQ(j["overall"]["mae_frames"].get<double>(), 0.0) << e.out;
+  EXPECT_EQ(j["overall"]["within2"].get<double>(), 1.0) << e.out;
+}
+
+TEST_F(PolicyCli, TrainEvalTableEndToEnd) {
+  const auto t = run(train("--arch dt --out " + p("dt") + tiny));
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("parameters"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("policy train: 8 steps (from 0)"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("samples/s"), std::string::npos) << t.out;
+  for (const std::string m : {"m", "dt"}) {
+    const auto e = run("policy eval --model " + p(m) + " --split seen --episodes 2 --envs 2 --max-steps 10 --out " +
+                       p(m + "_seen.json"));
+    ASSERT_EQ(e.code, 0) << e.err;
+    EXPECT_NE(e.out.find("episodes/s"), std::string::npos) << e.out;
+    const auto r = ig::eval::read_results(p(m + "_seen.json"));
+    EXPECT_EQ(r.episodes.size(), 2u);
+    EXPECT_EQ(r.model.step, 8);
+    const auto u = run("policy eval --model " + p(m) + " --split unseen --episodes 2 --envs 2 --max-steps 10 --out " +
+                       p(m + "_unseen.json"));
+    ASSERT_EQ(u.code, 0) << u.err;
+    EXPECT_EQ(ig::eval::read_results(p(m + "_unseen.json")).episodes[0].config.seed, 2000u);
+  }
+  const auto tab = run("policy table --results " + p("m_seen.json") + " " + p("dt_seen.json") + " " +
+                       p("m_unseen.json"));
+  ASSERT_EQ(tab.code, 0) << tab.err;
+  EXPECT_NE(tab.out.find("Table 1"), std::string::npos) << tab.out;
+  EXPECT_NE(tab.out.find("| DT |"), std::string::npos) << tab.out;
+  EXPECT_NE(tab.out.find("CoTPC (oracle)"), std::string::npos) << tab.out;
+}
+
+TEST_F(PolicyCli, KilledTrainingResumesToTheSameWeights) {
+  const std::string args = "--quiet --threads 1 policy train --demos " + data.demos + " --keys " + data.keys +
+                           " --arch cotpc --schedule demo --steps 40 --batch 4 --checkpoint-every 5 --embed 32 "
+                           "--layers 1 --heads 4 --context 20 --out ";
+  ASSERT_EQ(std::system((std::string(IG_PROGRAM) + " " + args + p("whole") + " >/dev/null 2>&1").c_str()), 0);
+  // Start, SIGKILL once a checkpoint or two exist, then run the same command again.
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", (std::string("exec ") + IG_PROGRAM + " " + args + p("killed") + " >/dev/null 2>&1").c_str(),
+          nullptr);
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(p("killed/checkpoint_000010.json")) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const auto steps_before = ig::policy::checkpoint_steps(p("killed"));
+  ASSERT_FALSE(steps_before.empty());
+  EXPECT_LT(steps_before.back(), 40) << "not killed mid-run";
+  const auto r = run(args.substr(std::string("--quiet --threads 1 ").size()) + p("killed"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("resuming at step"), std::string::npos) << r.out;
+  auto a = ig::policy::load_policy(p("whole")), b = ig::policy::load_policy(p("killed"));
+  for (const auto& w : a.net->module().named_parameters())
+    EXPECT_TRUE(torch::equal(w.value(), b.net->module().named_parameters()[w.key()])) << w.key();
+}
+
+TEST_F(PolicyCli, TrainBadInputs) {
+  expect_error(train("--arch gpt --keys " + data.keys + " --out " + p("x")), "--arch", p("x"));
+  expect_error(train("--arch cotpc --out " + p("x")), "--keys", p("x"));
+  expect_error(train("--arch dt --steps 0 --out " + p("x")), "--steps", p("x"));
+  expect_error(train("--arch dt --schedule months --out " + p("x")), "--schedule", p("x"));
+  // Keys for other demos: one trajectory fewer.
+  auto j = ig::read_json(data.keys);
+  j["trajectories"].erase(j["trajectories"].begin());
+  ig::write_json_atomic(p("fewer.json"), j);
+  expect_error(train("--arch cotpc --keys " + p("fewer.json") + " --out " + p("x")), "fewer.json", p("x"));
+}
+
+TEST_F(PolicyCli, EvalBadInputs) {
+  const std::string out = p("bad.json");
+  expect_error(eval("--split tomorrow --out " + out), "--split", out);
+  expect_error(eval("--split zero-shot --out " + out), "--split", out);  // PickCube has no zero-shot split
+  expect_error(eval("--episodes 0 --out " + out), "--episodes", out);
+  expect_error(eval("--envs 0 --out " + out), "--envs", out);
+  expect_error(eval("--split seen --episodes 99 --out " + out), "--episodes", out);
+  expect_error(eval("--checkpoint 3 --out " + out), "checkpoint_000003.json", out);
+  expect_error("policy eval --model " + p("nowhere") + " --out " + out, "latest.json", out);
+  expect_error(eval("--out " + p("no/such/dir/r.json")), "no/such/dir", p("no/such/dir/r.json"));
+  // A model directory for another task (and so another observation size).
+  fs::copy(p("m"), p("stack"), fs::copy_options::recursive);
+  auto meta = ig::read_json(p("stack/latest.json"));
+  meta["task"] = "StackCube";
+  ig::write_json_atomic(p("stack/latest.json"), meta);
+  expect_error("policy eval --model " + p("stack") + " --split unseen --episodes 1 --out " + out, "state_dim", out);
+  // A truncated checkpoint.
+  fs::copy(p("m"), p("trunc"), fs::copy_options::recursive);
+  const auto pt = p("trunc/" + ig::policy::checkpoint_weights_name(8));
+  fs::resize_file(pt, fs::file_size(pt) / 3);
+  expect_error("policy eval --model " + p("trunc") + " --out " + out, "truncated", out);
+  expect_error("policy table --results " + p("nothing.json"), "nothing.json", p("none"));
+}

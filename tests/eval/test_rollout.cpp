@@ -1,0 +1,184 @@
+// Rollouts of trained policies in the real simulator, results files and the
+// success tables: a tiny end-to-end train -> eval run, determinism, the
+// early stop's equality, and the table arithmetic.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/json_file.h"
+#include "core/progress.h"
+#include "eval/policy_results.h"
+#include "eval/rollout.h"
+#include "eval/success_table.h"
+#include "policy/checkpoint.h"
+#include "policy/policy_trainer.h"
+#include "../policy/policy_test_data.h"
+
+namespace fs = std::filesystem;
+using namespace ig;
+
+namespace {
+
+std::string scratch(const std::string& name) {
+  const auto p = fs::path(IG_BINARY_DIR) / "test_tmp" / (name + "_" + std::to_string(getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+// A tiny trained model (12 steps) of `arch` on the test demos.
+std::string trained(const std::string& arch, const std::string& dir) {
+  Progress::set_quiet(true);
+  const auto& td = test::policy_test_data();
+  const auto d = policy::load_training_data(td.demos, arch == "cotpc" ? td.keys : "", 500, 0);
+  policy::PolicyTrainOptions o;
+  o.config.arch = arch;
+  o.config.context = 20;
+  o.config.embed = 32;
+  o.config.layers = 2;
+  o.config.heads = 4;
+  o.config.batch = 8;
+  o.config.steps = 12;
+  o.config.warmup_steps = 2;
+  o.out_dir = dir + "/" + arch;
+  o.checkpoint_every = 6;
+  policy::train_policy(d, o);
+  return o.out_dir;
+}
+
+std::vector<sim::ResetConfig> seen_configs(const policy::LoadedPolicy& p, size_t n) {
+  std::vector<sim::ResetConfig> c;
+  for (const auto& e : p.meta.at("train_episodes")) {
+    if (c.size() == n) break;
+    c.push_back({e.at("seed").get<uint64_t>(), e.at("reset_kwargs")});
+  }
+  return c;
+}
+
+void expect_same_outcomes(const std::vector<eval::EpisodeOutcome>& a, const std::vector<eval::EpisodeOutcome>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].success, b[i].success) << i;
+    EXPECT_EQ(a[i].first_success_step, b[i].first_success_step) << i;
+    EXPECT_EQ(a[i].subtasks, b[i].subtasks) << i;
+  }
+}
+
+}  // namespace
+
+TEST(Rollout, TrainThenEvalEndToEndIsDeterministic) {
+  const std::string dir = scratch("rollout_e2e");
+  for (const std::string arch : {"cotpc", "dt", "bc"}) {
+    auto p = policy::load_policy(trained(arch, dir));
+    const auto configs = seen_configs(p, 4);
+    eval::RolloutOptions o;
+    o.envs = 3;  // a batch of 3 and one of 1
+    o.max_steps = 25;
+    eval::RolloutTiming t;
+    const auto a = eval::run_rollouts(*p.net, "PickCube", configs, o, &t);
+    ASSERT_EQ(a.size(), 4u);
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].index, static_cast<int64_t>(i));
+      EXPECT_EQ(a[i].config.seed, configs[i].seed);
+      EXPECT_EQ(a[i].subtasks.count("grasp"), 1u);
+      EXPECT_GT(a[i].steps, 0);
+      EXPECT_LE(a[i].steps, 25);
+    }
+    EXPECT_GT(t.forwards, 0);
+    EXPECT_GT(t.physics_seconds, 0);
+    const auto b = eval::run_rollouts(*p.net, "PickCube", configs, o);
+    expect_same_outcomes(a, b);
+    o.stop_when_decided = false;
+    const auto c = eval::run_rollouts(*p.net, "PickCube", configs, o);
+    expect_same_outcomes(a, c);
+    for (const auto& e : c) EXPECT_EQ(e.steps, 25);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Rollout, AnObservationSizeOfAnotherTaskIsAnError) {
+  const std::string dir = scratch("rollout_obs");
+  auto p = policy::load_policy(trained("bc", dir));
+  try {
+    eval::run_rollouts(*p.net, "StackCube", {{0, nlohmann::json::object()}}, {});
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("state_dim"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+namespace {
+
+eval::PolicyResults results(const std::string& dir, const std::string& arch, const std::string& keys,
+                            const std::string& task, const std::string& split, int64_t step, int successes,
+                            int episodes) {
+  eval::PolicyResults r;
+  r.task = task;
+  r.split = split;
+  r.model = {dir, arch, keys, "", "cpu", 0, step};
+  for (int i = 0; i < episodes; ++i) {
+    eval::EpisodeOutcome o;
+    o.index = i;
+    o.config.seed = static_cast<uint64_t>(i);
+    o.success = i < successes;
+    o.subtasks = {{"grasp", i < successes + 1}};
+    r.episodes.push_back(o);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(Results, RoundTripThroughTheFile) {
+  const std::string dir = scratch("results_file");
+  auto r = results("m", "cotpc", "infoground", "PickCube", "seen", 500, 3, 4);
+  r.episodes[1].first_success_step = 57;
+  r.episodes[1].config.reset_kwargs = {{"model_id", "x"}};
+  eval::write_results(dir + "/r.json", r);
+  const auto back = eval::read_results(dir + "/r.json");
+  EXPECT_EQ(back.task, "PickCube");
+  EXPECT_EQ(back.model.keys_method, "infoground");
+  EXPECT_EQ(back.model.step, 500);
+  EXPECT_DOUBLE_EQ(back.success_rate(), 0.75);
+  EXPECT_DOUBLE_EQ(back.subtask_rates().at("grasp"), 1.0);
+  expect_same_outcomes(back.episodes, r.episodes);
+  EXPECT_EQ(back.episodes[1].config.reset_kwargs, r.episodes[1].config.reset_kwargs);
+  EXPECT_THROW(eval::read_results(dir + "/missing.json"), Error);
+  write_json_atomic(dir + "/bad.json", {{"kind", "policy-eval"}, {"version", 1}});
+  EXPECT_THROW(eval::read_results(dir + "/bad.json"), Error);
+  fs::remove_all(dir);
+}
+
+TEST(SuccessTable, MeanAndSpreadOverRunsAtTheirNewestCheckpoint) {
+  const std::vector<eval::PolicyResults> rs = {
+      results("a", "cotpc", "infoground", "PickCube", "seen", 100, 1, 4),  // older checkpoint of run a: ignored
+      results("a", "cotpc", "infoground", "PickCube", "seen", 200, 2, 4),  // 50 %
+      results("b", "cotpc", "infoground", "PickCube", "seen", 200, 4, 4),  // 100 %
+      results("c", "dt", "", "PickCube", "seen", 200, 1, 4),               // 25 %
+      results("c", "dt", "", "PickCube", "unseen", 200, 0, 4),             // 0 %
+      results("d", "cotpc", "oracle", "PegInsertionSide", "seen", 200, 1, 4),
+  };
+  const auto t = eval::success_tables(rs);
+  ASSERT_EQ(t.size(), 4u);
+  const auto& t1 = t[0];
+  ASSERT_EQ(t1.rows, (std::vector<std::string>{"DT", "CoTPC (infoground)", "CoTPC (oracle)"}));
+  EXPECT_DOUBLE_EQ(t1.cells[1][0].mean, 75.0);
+  EXPECT_NEAR(t1.cells[1][0].spread, std::sqrt(2 * 25.0 * 25.0), 1e-9);
+  EXPECT_EQ(t1.cells[1][0].n, 2);
+  EXPECT_DOUBLE_EQ(t1.cells[0][0].mean, 25.0);
+  EXPECT_EQ(t1.cells[0][1].n, 0);  // no StackCube result
+  // Peg: grasp (sub-task), insert (success).
+  EXPECT_DOUBLE_EQ(t1.cells[2][3].mean, 50.0);
+  EXPECT_DOUBLE_EQ(t1.cells[2][5].mean, 25.0);
+  EXPECT_EQ(t[1].rows, (std::vector<std::string>{"DT"}));
+  EXPECT_EQ(t[2].rows, (std::vector<std::string>{"infoground", "oracle"}));
+  const auto all = eval::success_tables(rs, /*all_checkpoints=*/true);
+  EXPECT_EQ(all[0].cells[1][0].n, 3);
+  const auto md = eval::format_markdown(t);
+  EXPECT_NE(md.find("| CoTPC (infoground) | 75.0 ± 35.4 (n 2) |"), std::string::npos) << md;
+  const auto j = eval::tables_to_json(t);
+  EXPECT_DOUBLE_EQ(j[0]["rows"][1]["cells"]["PickCube"]["mean"].get<double>(), 75.0);
+}

@@ -1,0 +1,264 @@
+// Policy training on real demonstrations: data choice, key-state targets,
+// window sampling, the learning-rate schedule, overfitting one batch,
+// checkpoints (resume equality, corruption) -- with real demo and keys files.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "core/json_file.h"
+#include "core/progress.h"
+#include "data/demo_file.h"
+#include "policy/checkpoint.h"
+#include "policy/policy_trainer.h"
+#include "policy/training_data.h"
+#include "policy/training_schedule.h"
+#include "policy_test_data.h"
+
+namespace fs = std::filesystem;
+using namespace ig::policy;
+
+namespace {
+
+struct Scratch {
+  fs::path path;
+  explicit Scratch(const std::string& name) {
+    path = fs::path(IG_BINARY_DIR) / "test_tmp" / (name + "_" + std::to_string(getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Scratch() { fs::remove_all(path); }
+  std::string operator/(const std::string& f) const { return (path / f).string(); }
+};
+
+// A small transformer (the reference architecture, narrower) so tests take seconds.
+PolicyConfig small(const std::string& arch) {
+  PolicyConfig c;
+  c.arch = arch;
+  c.context = 20;
+  c.embed = 32;
+  c.layers = 2;
+  c.heads = 4;
+  c.batch = 8;
+  c.steps = 12;
+  c.warmup_steps = 3;
+  c.bc_hidden = {32, 32};
+  return c;
+}
+
+PolicyTrainOptions options(const std::string& arch, const std::string& out) {
+  PolicyTrainOptions o;
+  o.config = small(arch);
+  o.out_dir = out;
+  o.checkpoint_every = 4;
+  o.threads = 1;
+  return o;
+}
+
+void expect_same_weights(PolicyNetwork& a, PolicyNetwork& b) {
+  auto pa = a.module().named_parameters(), pb = b.module().named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (const auto& p : pa) EXPECT_TRUE(torch::equal(p.value(), pb[p.key()])) << p.key();
+}
+
+class PolicyTraining : public ::testing::Test {
+ protected:
+  void SetUp() override { ig::Progress::set_quiet(true); }
+  const ig::test::PolicyTestData& data = ig::test::policy_test_data();
+};
+
+}  // namespace
+
+TEST(TrainingSchedule, LearningRateIsTheReferences) {
+  // Linear warm-up from 0, cosine to 0 floored at 0.1 (reference train_utils.py).
+  EXPECT_DOUBLE_EQ(lr_multiplier(0, 1000, 11000, 0.1), 0.0);
+  EXPECT_DOUBLE_EQ(lr_multiplier(500, 1000, 11000, 0.1), 0.5);
+  EXPECT_DOUBLE_EQ(lr_multiplier(1000, 1000, 11000, 0.1), 1.0);
+  EXPECT_NEAR(lr_multiplier(6000, 1000, 11000, 0.1), 0.5, 1e-12);  // half way through the cosine
+  EXPECT_NEAR(lr_multiplier(3000, 1000, 11000, 0.1), 0.5 * (1 + std::cos(M_PI * 0.2)), 1e-12);
+  EXPECT_DOUBLE_EQ(lr_multiplier(10000, 1000, 11000, 0.1), 0.1);  // the floor
+  EXPECT_THROW(training_schedule("fast"), ig::Error);
+  EXPECT_EQ(training_schedule("reference").steps, 1600000);
+  EXPECT_EQ(training_schedule("reference").batch, 256);
+}
+
+TEST(ChooseDemos, SeededPermutationAndBalance) {
+  EXPECT_EQ(choose_demos(5, 500, 0, {}), (std::vector<int64_t>{0, 1, 2, 3, 4}));
+  const auto a = choose_demos(100, 10, 0, {}), b = choose_demos(100, 10, 0, {}), c = choose_demos(100, 10, 1, {});
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_EQ(std::set<int64_t>(a.begin(), a.end()).size(), 10u);
+  // Groups (TurnFaucet's faucet models): an even share from each.
+  std::vector<std::string> g;
+  for (int i = 0; i < 100; ++i) g.push_back("model" + std::to_string(i % 4));
+  const auto chosen = choose_demos(100, 10, 0, g);
+  std::map<std::string, int> per;
+  for (auto i : chosen) per[g[static_cast<size_t>(i)]]++;
+  EXPECT_EQ(per["model0"], 3);
+  EXPECT_EQ(per["model1"], 3);
+  EXPECT_EQ(per["model2"], 2);
+  EXPECT_EQ(per["model3"], 2);
+}
+
+TEST_F(PolicyTraining, KeyStatesAreTheObservationsAtTheKeys) {
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  EXPECT_EQ(d.task, "PickCube");
+  EXPECT_EQ(d.state_dim, 51);
+  EXPECT_EQ(d.action_dim, 8);
+  EXPECT_EQ(d.num_keys, 5);
+  ASSERT_EQ(d.demos.size(), 6u);
+  const auto keys = ig::read_keys(data.keys);
+  for (const auto& p : d.demos) {
+    const auto& tk = keys.trajectories[static_cast<size_t>(p.file_index)];
+    for (int k = 0; k < 5; ++k) {
+      EXPECT_EQ(p.key_indices[static_cast<size_t>(k)], tk.keys[static_cast<size_t>(k)].index);
+      for (int64_t s = 0; s < 51; ++s) EXPECT_EQ(p.key_states.at(k, s), p.obs.at(tk.keys[static_cast<size_t>(k)].index, s));
+    }
+  }
+  EXPECT_EQ(load_training_data(data.demos, data.keys, 3, 0).demos.size(), 3u);
+}
+
+TEST_F(PolicyTraining, KeysForOtherDemosAreAnError) {
+  Scratch s("keys_other");
+  auto j = ig::read_json(data.keys);
+  auto wrong_length = j;
+  wrong_length["trajectories"][1]["length"] = wrong_length["trajectories"][1]["length"].get<int>() + 1;
+  ig::write_json_atomic(s / "len.json", wrong_length);
+  auto fewer = j;
+  fewer["trajectories"].erase(fewer["trajectories"].begin());
+  ig::write_json_atomic(s / "fewer.json", fewer);
+  auto ids = j;
+  ids["trajectories"][2]["episode_id"] = 999;
+  ig::write_json_atomic(s / "ids.json", ids);
+  for (const auto& [file, field] : std::vector<std::pair<std::string, std::string>>{
+           {"len.json", "trajectories[1].length"}, {"fewer.json", "trajectories"}, {"ids.json", "trajectories[2].episode_id"}}) {
+    try {
+      load_training_data(data.demos, s / file, 500, 0);
+      ADD_FAILURE() << file << " accepted";
+    } catch (const ig::Error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(s / file), std::string::npos) << msg;
+      EXPECT_NE(msg.find(field), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  }
+}
+
+TEST_F(PolicyTraining, WindowsFollowTheReferenceSampling) {
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  WindowSampler a(d, 20, 7), b(d, 20, 7);
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto w = a.windows(16), w2 = b.windows(16);
+    EXPECT_TRUE(torch::equal(w.states, w2.states));  // seeded
+    EXPECT_EQ(w.states.size(1), w.lengths.max().item<int64_t>());  // padded to the longest window
+    for (int64_t i = 0; i < 16; ++i) {
+      const int64_t n = w.lengths[i].item<int64_t>(), t = w.timesteps[i].item<int64_t>();
+      const int64_t r = w.key_cutoff[i].item<int64_t>();
+      EXPECT_EQ(r % 2, 0);
+      EXPECT_GE(r, 0);
+      EXPECT_LE(r, 38);
+      // The window is a slice of one demo starting at t, never reaching its last obs.
+      bool found = false;
+      for (const auto& p : d.demos) {
+        if (t + n > p.length()) continue;
+        if (n < std::min<int64_t>(p.length(), 20)) continue;
+        const auto obs = torch::from_blob(const_cast<float*>(p.obs.row(t)), {n, 51});
+        if (torch::equal(obs, w.states[i].slice(0, 0, n))) found = true;
+      }
+      EXPECT_TRUE(found) << "window " << i;
+      if (n < w.states.size(1)) EXPECT_EQ(w.states[i].slice(0, n).abs().max().item<float>(), 0.f);
+    }
+  }
+}
+
+TEST_F(PolicyTraining, OverfitsOneBatch) {
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  for (const std::string arch : {"cotpc", "dt", "bc"}) {
+    PolicyConfig c = complete_config(small(arch), d);
+    c.lr = 1e-3;
+    torch::manual_seed(0);
+    PolicyNetwork net(c);
+    auto opt = make_optimizer(net, c);
+    WindowSampler s(d, c.context, 0);
+    const auto batch = net.sample(s);
+    double first = 0, last = 0;
+    const int steps = arch == "bc" ? 600 : 150;  // the small MLP learns slower per step (and steps in microseconds)
+    for (int i = 0; i < steps; ++i) {
+      const auto l = net.loss(batch);
+      if (i == 0) first = l.total.item<double>();
+      last = l.total.item<double>();
+      opt->zero_grad();
+      l.total.backward();
+      opt->step();
+    }
+    EXPECT_LT(last, 0.1 * first) << arch << ": " << first << " -> " << last;
+  }
+}
+
+TEST_F(PolicyTraining, ResumeIsBitIdenticalToAnUninterruptedRun) {
+  Scratch s("resume");
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  for (const std::string arch : {"cotpc", "bc"}) {
+    const std::string full = s / (arch + "_full"), cut = s / (arch + "_cut");
+    train_policy(d, options(arch, full));
+    train_policy(d, options(arch, cut));
+    // As if killed after checkpoint 8: its later checkpoint is gone and latest.json is step 8's.
+    fs::remove(fs::path(cut) / checkpoint_weights_name(12));
+    fs::remove(fs::path(cut) / "checkpoint_000012.json");
+    fs::copy_file(fs::path(cut) / "checkpoint_000008.json", fs::path(cut) / "latest.json",
+                  fs::copy_options::overwrite_existing);
+    const auto r = train_policy(d, options(arch, cut));
+    EXPECT_EQ(r.start_step, 8);
+    auto a = load_policy(full), b = load_policy(cut);
+    EXPECT_EQ(b.meta.at("step"), 12);
+    expect_same_weights(*a.net, *b.net);
+    // A complete run resumed does nothing more.
+    EXPECT_EQ(train_policy(d, options(arch, cut)).start_step, 12);
+  }
+}
+
+TEST_F(PolicyTraining, ADirectoryOfAnotherRunIsAnError) {
+  Scratch s("other_run");
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  train_policy(d, options("dt", s / "m"));
+  auto o = options("dt", s / "m");
+  o.config.lr = 1e-3;
+  try {
+    train_policy(d, o);
+    FAIL() << "accepted";
+  } catch (const ig::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("run.config.lr"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(PolicyTraining, TruncatedOrCorruptedWeightsAreOneLineErrors) {
+  Scratch s("corrupt");
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  train_policy(d, options("cotpc", s / "m"));
+  const std::string pt = s / ("m/" + checkpoint_weights_name(12));
+  std::string bytes;
+  {
+    std::ifstream f(pt, std::ios::binary);
+    bytes.assign((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  }
+  auto expect_error = [&](const std::string& what) {
+    try {
+      load_policy(s / "m");
+      ADD_FAILURE() << "accepted";
+    } catch (const ig::Error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(pt), std::string::npos) << msg;
+      EXPECT_NE(msg.find(what), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  };
+  std::ofstream(pt, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  expect_error("truncated");
+  std::string flipped = bytes;
+  flipped[flipped.size() / 2] ^= 0x5a;
+  std::ofstream(pt, std::ios::binary) << flipped;
+  expect_error("corrupted");
+  EXPECT_THROW(load_policy(s / "nothing"), ig::Error);
+}
