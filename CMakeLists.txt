@@ -65,7 +65,8 @@ target_include_directories(ig_concepts SYSTEM PUBLIC ${HTTPLIB_INCLUDE})
 ig_stage(vlm    DEPS ig_data ig_concepts)
 ig_stage(clip   TORCH DEPS ig_vlm ig_sim PNG::PNG ZLIB::ZLIB ${PCRE2_LIB})
 ig_stage(ground TORCH DEPS ig_vlm)
-ig_stage(policy TORCH DEPS ig_ground ig_sim ZLIB::ZLIB)
+find_package(OpenMP REQUIRED)  # policy: each data-parallel worker sets its own OpenMP thread count
+ig_stage(policy TORCH DEPS ig_ground ig_sim ZLIB::ZLIB OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 ig_stage(eval   TORCH DEPS ig_policy ig_sim)
 
 # The program. Subcommands register themselves (src/cli/command.h), so the

@@ -21,6 +21,7 @@
 #include "core/progress.h"
 #include "core/runtime.h"
 #include "eval/rollout.h"
+#include "policy/parallel_gradients.h"
 #include "policy/policy_network.h"
 #include "policy/policy_trainer.h"
 #include "sim/splits.h"
@@ -40,7 +41,7 @@ ig::policy::PolicyConfig pick_cube(int64_t batch) {
 }
 
 // Median seconds per training step over `steps` steps (after one warm-up).
-double ours_step_seconds(int64_t batch, int steps) {
+double ours_step_seconds(int64_t batch, int steps, int threads) {
   torch::manual_seed(0);
   const auto c = pick_cube(batch);
   ig::policy::PolicyNetwork net(c);
@@ -56,9 +57,7 @@ double ours_step_seconds(int64_t batch, int steps) {
     b.key_cutoff = torch::randint(0, 60, {batch}, torch::kLong) * 2;
     b.key_states = torch::randn({batch, 2, 51});
     const auto t0 = Clock::now();
-    const auto l = net.loss(b);
-    opt->zero_grad();
-    l.total.backward();
+    ig::policy::parallel_gradients(net, b, threads);  // as policy train does
     opt->step();
     if (i > 0) t.push_back(since(t0));
   }
@@ -78,7 +77,9 @@ double reference_step_seconds(const std::string& src, int64_t batch, int steps, 
   std::string out;
   while (fgets(buf.data(), buf.size(), p)) out += buf.data();
   if (pclose(p) != 0) return -1;
-  const auto at = out.find(": ");
+  // The script's result line: "reference batch B: X s/step, ...".
+  const auto line = out.find("reference batch");
+  const auto at = line == std::string::npos ? line : out.find(": ", line);
   return at == std::string::npos ? -1 : std::atof(out.c_str() + at + 2);
 }
 
@@ -103,7 +104,7 @@ int main(int argc, char** argv) {
     const int steps = batch == 64 ? 6 : 3;
     std::vector<double> ours, ref;
     for (int r = 0; r < rounds; ++r) {
-      ours.push_back(ours_step_seconds(batch, steps));
+      ours.push_back(ours_step_seconds(batch, steps, threads));
       if (src) ref.push_back(reference_step_seconds(src, batch, steps, threads));
     }
     const double o = *std::min_element(ours.begin(), ours.end());

@@ -29,21 +29,22 @@ WindowBatch PolicyNetwork::sample(WindowSampler& sampler) const {
   return cfg_.is_transformer() ? sampler.windows(cfg_.batch) : sampler.steps(cfg_.batch);
 }
 
-PolicyLosses PolicyNetwork::loss(const WindowBatch& b) {
+PolicyLosses PolicyNetwork::loss(const WindowBatch& b, int64_t batch_total) {
+  const double B = static_cast<double>(batch_total > 0 ? batch_total : b.states.size(0));
   PolicyLosses l;
   if (!cfg_.is_transformer()) {
-    l.action = torch::mse_loss(bc_->forward(b.states), b.actions);
+    l.action = (bc_->forward(b.states) - b.actions).pow(2).sum() / (B * static_cast<double>(cfg_.action_dim));
     l.total = l.action;
     return l;
   }
   const auto out = cotpc_->forward(b.states, b.actions, b.timesteps, b.key_cutoff);
-  const int64_t B = b.states.size(0), L = b.states.size(1);
+  const int64_t L = b.states.size(1);
   const auto mask = (torch::arange(L, torch::kLong).unsqueeze(0) < b.lengths.unsqueeze(1)).to(torch::kFloat);
   const auto per_step = (out.actions - b.actions).pow(2).mean(-1);  // [B, L]
-  l.action = (per_step * mask).sum() / static_cast<double>(B * L);
+  l.action = (per_step * mask).sum() / (B * static_cast<double>(L));
   l.total = l.action;
   if (cfg_.uses_keys()) {
-    l.key = torch::mse_loss(out.key_states, b.key_states);
+    l.key = (out.key_states - b.key_states).pow(2).sum() / (B * static_cast<double>(b.key_states.size(1) * b.key_states.size(2)));
     l.total = l.total + cfg_.key_loss_weight * l.key;
   }
   return l;

@@ -34,7 +34,10 @@ class PolicyNetwork {
   int64_t parameter_count_without_global_table() const;
 
   WindowBatch sample(WindowSampler& sampler) const;
-  PolicyLosses loss(const WindowBatch& b);
+  // `batch_total` (default: b's own size) is the batch size the loss
+  // averages over, so that a batch's chunks (policy/parallel_gradients.h)
+  // sum to the loss of the whole batch.
+  PolicyLosses loss(const WindowBatch& b, int64_t batch_total = -1);
 
   // Next actions of E environments from their histories: states [E, L, S]
   // (the last L <= context states, newest last), actions [E, L-1, A] (the

@@ -11,6 +11,7 @@
 #include "core/progress.h"
 #include "core/seeded_random.h"
 #include "policy/checkpoint.h"
+#include "policy/parallel_gradients.h"
 #include "policy/policy_network.h"
 #include "policy/training_schedule.h"
 #include "policy/window_sampler.h"
@@ -133,9 +134,7 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
   for (int64_t step = r.start_step; step < c.steps; ++step) {
     set_lr(optimizer, c.lr * lr_multiplier(step, c.warmup_steps, c.steps, c.lr_floor));
     const WindowBatch batch = net.sample(sampler);
-    const PolicyLosses l = net.loss(batch);
-    optimizer.zero_grad();
-    l.total.backward();
+    const PolicyLosses l = parallel_gradients(net, batch, opt.threads);
     optimizer.step();
     recent_action.push_back(l.action.item<double>());
     if (l.key.defined()) recent_key.push_back(l.key.item<double>());

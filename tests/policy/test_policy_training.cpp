@@ -12,6 +12,7 @@
 #include "core/progress.h"
 #include "data/demo_file.h"
 #include "policy/checkpoint.h"
+#include "policy/parallel_gradients.h"
 #include "policy/policy_trainer.h"
 #include "policy/training_data.h"
 #include "policy/training_schedule.h"
@@ -261,4 +262,27 @@ TEST_F(PolicyTraining, TruncatedOrCorruptedWeightsAreOneLineErrors) {
   std::ofstream(pt, std::ios::binary) << flipped;
   expect_error("corrupted");
   EXPECT_THROW(load_policy(s / "nothing"), ig::Error);
+}
+
+TEST_F(PolicyTraining, ParallelGradientsEqualTheWholeBatchsAndAreDeterministic) {
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  for (const std::string arch : {"cotpc", "bc"}) {
+    const PolicyConfig c = complete_config(small(arch), d);
+    torch::manual_seed(0);
+    PolicyNetwork net(c);
+    WindowSampler s(d, c.context, 3);
+    const auto batch = net.sample(s);
+    auto grads = [&](int workers) {
+      const auto l = parallel_gradients(net, batch, workers);
+      std::vector<torch::Tensor> g;
+      for (const auto& p : net.module().parameters()) g.push_back(p.grad().clone());
+      return std::make_pair(l.total.item<double>(), g);
+    };
+    const auto one = grads(1), two = grads(2), again = grads(2);
+    EXPECT_NEAR(one.first, two.first, 1e-6 * std::abs(one.first)) << arch;
+    for (size_t i = 0; i < one.second.size(); ++i) {
+      EXPECT_TRUE(torch::allclose(one.second[i], two.second[i], 1e-4, 1e-7)) << arch << " parameter " << i;
+      EXPECT_TRUE(torch::equal(two.second[i], again.second[i])) << arch << " parameter " << i;  // bit-identical
+    }
+  }
 }
