@@ -21,7 +21,7 @@
 #include "core/progress.h"
 #include "core/runtime.h"
 #include "eval/rollout.h"
-#include "policy/parallel_gradients.h"
+#include "policy/data_parallel.h"
 #include "policy/policy_network.h"
 #include "policy/policy_trainer.h"
 #include "sim/splits.h"

@@ -15,7 +15,7 @@ num=${NUM:-200}
 epochs=${EPOCHS:-100}
 preset=${PRESET:-medium}
 schedule=${POLICY_SCHEDULE:-demo}
-episodes=${EVAL_EPISODES:-50}
+episodes=${EVAL_EPISODES:-25}
 cd "$(dirname "$0")/.."
 concepts=concepts/$task.json
 mkdir -p "$out"

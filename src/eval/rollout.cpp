@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "eval/subtasks.h"
+#include "policy/data_parallel.h"
 #include "sim/env.h"
 
 namespace ig::eval {
@@ -97,7 +98,7 @@ std::vector<EpisodeOutcome> run_rollouts(policy::PolicyNetwork& net, const std::
         ts.data_ptr<int64_t>()[i] = h.t;
       }
       const auto t_net = Clock::now();
-      const auto actions = net.act(st, L > 1 ? ac : torch::Tensor(), ts).contiguous();
+      const auto actions = policy::parallel_act(net, st, L > 1 ? ac : torch::Tensor(), ts, opt.threads).contiguous();
       tm.network_seconds += since(t_net);
       ++tm.forwards;
       const auto t_phys = Clock::now();

@@ -9,7 +9,9 @@
 // Once an episode's success and every sub-task have been seen its outcome
 // cannot change, so it leaves the batch (neither stepped nor forwarded);
 // the outcome is the same as running it to max_steps.
-// Physics runs on `threads` threads (environments are independent).
+// Physics runs on `threads` threads (environments are independent), and so
+// does the forward, its rows split in `threads` chunks
+// (policy/data_parallel.h): results depend on the thread count, not timing.
 #include <cstdint>
 #include <functional>
 #include <map>

@@ -143,19 +143,28 @@ std::string format_markdown(const std::vector<SuccessTable>& tables) {
   std::string s;
   for (const auto& t : tables) {
     if (t.rows.empty()) continue;
+    // Columns no run reached are left out (every table is still complete in --json).
+    std::vector<size_t> cols;
+    for (size_t c = 0; c < t.columns.size(); ++c)
+      for (const auto& row : t.cells)
+        if (row[c].n > 0) {
+          cols.push_back(c);
+          break;
+        }
     s += "### " + t.title + "\n\n| method |";
-    for (const auto& c : t.columns) s += " " + c + " |";
+    for (size_t c : cols) s += " " + t.columns[c] + " |";
     s += "\n|---|";
-    for (size_t i = 0; i < t.columns.size(); ++i) s += "---|";
+    for (size_t i = 0; i < cols.size(); ++i) s += "---|";
     s += "\n";
     for (size_t r = 0; r < t.rows.size(); ++r) {
       s += "| " + t.rows[r] + " |";
-      for (const auto& c : t.cells[r]) {
+      for (size_t c : cols) {
+        const auto& cell = t.cells[r][c];
         char b[64];
-        if (c.n == 0)
+        if (cell.n == 0)
           std::snprintf(b, sizeof b, " – |");
         else
-          std::snprintf(b, sizeof b, " %.1f ± %.1f (n %d) |", c.mean, c.spread, c.n);
+          std::snprintf(b, sizeof b, " %.1f ± %.1f (n %d) |", cell.mean, cell.spread, cell.n);
         s += b;
       }
       s += "\n";

@@ -35,7 +35,7 @@ class PolicyNetwork {
 
   WindowBatch sample(WindowSampler& sampler) const;
   // `batch_total` (default: b's own size) is the batch size the loss
-  // averages over, so that a batch's chunks (policy/parallel_gradients.h)
+  // averages over, so that a batch's chunks (policy/data_parallel.h)
   // sum to the loss of the whole batch.
   PolicyLosses loss(const WindowBatch& b, int64_t batch_total = -1);
 

@@ -11,7 +11,7 @@
 #include "core/progress.h"
 #include "core/seeded_random.h"
 #include "policy/checkpoint.h"
-#include "policy/parallel_gradients.h"
+#include "policy/data_parallel.h"
 #include "policy/policy_network.h"
 #include "policy/training_schedule.h"
 #include "policy/window_sampler.h"

@@ -12,7 +12,7 @@
 #include "core/progress.h"
 #include "data/demo_file.h"
 #include "policy/checkpoint.h"
-#include "policy/parallel_gradients.h"
+#include "policy/data_parallel.h"
 #include "policy/policy_trainer.h"
 #include "policy/training_data.h"
 #include "policy/training_schedule.h"

@@ -1,5 +1,6 @@
 #pragma once
-// One training step's gradients computed data-parallel and deterministically.
+// Data parallelism over a batch's rows, deterministic: one training step's
+// gradients, and the rollouts' batched forward.
 //
 // Why: LibTorch's CPU bmm (attention's small [T x 16] products, 8 heads x B
 // of them per product) runs its batch serially through BLAS, and many
@@ -24,5 +25,11 @@ namespace ig::policy {
 // Sets every parameter's .grad to d(total loss)/d(parameter) for batch `b`
 // and returns the whole batch's losses (detached).
 PolicyLosses parallel_gradients(PolicyNetwork& net, const WindowBatch& b, int workers);
+
+// PolicyNetwork::act with the environments split into `workers` chunks,
+// each on its own thread (rows are independent: the same result as one
+// call, up to float rounding of differently sized products).
+torch::Tensor parallel_act(PolicyNetwork& net, const torch::Tensor& states, const torch::Tensor& actions,
+                           const torch::Tensor& timesteps, int workers);
 
 }  // namespace ig::policy

@@ -1,4 +1,4 @@
-#include "policy/parallel_gradients.h"
+#include "policy/data_parallel.h"
 
 #include <dlfcn.h>
 #include <omp.h>
@@ -38,20 +38,10 @@ struct BlasThreads {
   }
 };
 
-}  // namespace
-
-PolicyLosses parallel_gradients(PolicyNetwork& net, const WindowBatch& b, int workers) {
-  const int64_t B = b.states.size(0);
-  const int W = static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(workers, B)));
-  auto params = net.module().parameters();
-  if (W == 1) {
-    auto l = net.loss(b);
-    for (auto& p : params) p.mutable_grad() = torch::Tensor();
-    l.total.backward();
-    return {l.total.detach(), l.action.detach(), l.key.defined() ? l.key.detach() : l.key};
-  }
-  std::vector<std::vector<torch::Tensor>> grads(static_cast<size_t>(W));
-  std::vector<PolicyLosses> losses(static_cast<size_t>(W));
+// Runs fn(w, begin, end) for W contiguous chunks of [0, B) on W threads,
+// each with single-threaded OpenMP and BLAS; rethrows a worker's error.
+template <typename F>
+void run_chunks(int64_t B, int W, const F& fn) {
   std::vector<std::exception_ptr> errors(static_cast<size_t>(W));
   {
     BlasThreads one(1);
@@ -60,13 +50,7 @@ PolicyLosses parallel_gradients(PolicyNetwork& net, const WindowBatch& b, int wo
       threads.emplace_back([&, w] {
         try {
           omp_set_num_threads(1);  // this thread's own OpenMP setting: its ops run inline
-          const int64_t begin = B * w / W, end = B * (w + 1) / W;
-          auto l = net.loss(slice(b, begin, end), B);
-          grads[static_cast<size_t>(w)] =
-              torch::autograd::grad({l.total}, params, {}, /*retain_graph=*/false, /*create_graph=*/false,
-                                    /*allow_unused=*/true);
-          losses[static_cast<size_t>(w)] = {l.total.detach(), l.action.detach(),
-                                            l.key.defined() ? l.key.detach() : l.key};
+          fn(w, B * w / W, B * (w + 1) / W);
         } catch (...) {
           errors[static_cast<size_t>(w)] = std::current_exception();
         }
@@ -76,6 +60,43 @@ PolicyLosses parallel_gradients(PolicyNetwork& net, const WindowBatch& b, int wo
   }
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+int worker_count(int64_t B, int workers) { return static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(workers, B))); }
+
+}  // namespace
+
+torch::Tensor parallel_act(PolicyNetwork& net, const torch::Tensor& states, const torch::Tensor& actions,
+                           const torch::Tensor& timesteps, int workers) {
+  const int64_t B = states.size(0);
+  const int W = worker_count(B, workers);
+  if (W == 1) return net.act(states, actions, timesteps);
+  std::vector<torch::Tensor> parts(static_cast<size_t>(W));
+  run_chunks(B, W, [&](int w, int64_t begin, int64_t end) {
+    parts[static_cast<size_t>(w)] = net.act(states.slice(0, begin, end), chunk_of(actions, begin, end),
+                                            timesteps.slice(0, begin, end));
+  });
+  return torch::cat(parts, 0);
+}
+
+PolicyLosses parallel_gradients(PolicyNetwork& net, const WindowBatch& b, int workers) {
+  const int64_t B = b.states.size(0);
+  const int W = worker_count(B, workers);
+  auto params = net.module().parameters();
+  if (W == 1) {
+    auto l = net.loss(b);
+    for (auto& p : params) p.mutable_grad() = torch::Tensor();
+    l.total.backward();
+    return {l.total.detach(), l.action.detach(), l.key.defined() ? l.key.detach() : l.key};
+  }
+  std::vector<std::vector<torch::Tensor>> grads(static_cast<size_t>(W));
+  std::vector<PolicyLosses> losses(static_cast<size_t>(W));
+  run_chunks(B, W, [&](int w, int64_t begin, int64_t end) {
+    auto l = net.loss(slice(b, begin, end), B);
+    grads[static_cast<size_t>(w)] = torch::autograd::grad({l.total}, params, {}, /*retain_graph=*/false,
+                                                          /*create_graph=*/false, /*allow_unused=*/true);
+    losses[static_cast<size_t>(w)] = {l.total.detach(), l.action.detach(), l.key.defined() ? l.key.detach() : l.key};
+  });
   torch::NoGradGuard ng;
   for (size_t i = 0; i < params.size(); ++i) {
     torch::Tensor g;
