@@ -60,6 +60,30 @@ void load_weights(torch::nn::Module& m, const c10::Dict<c10::IValue, c10::IValue
   EXPECT_EQ(n, 55);  // every reference weight tensor has a twin
 }
 
+// The fixture's training batch.
+ig::policy::WindowBatch fixture_batch(const c10::Dict<c10::IValue, c10::IValue>& d) {
+  ig::policy::WindowBatch b;
+  b.states = get(d, "states");
+  b.actions = get(d, "actions");
+  b.timesteps = get(d, "timesteps");
+  b.lengths = get(d, "lengths");
+  b.key_cutoff = get(d, "cutoff");
+  b.key_states = get(d, "key_targets");
+  return b;
+}
+
+// A model in eval mode with every parameter drawn N(0, 0.1): position tables
+// and key-state tokens non-zero, so masks and embeddings all matter.
+Cotpc random_model(const PolicyConfig& c) {
+  Cotpc m(c);
+  {
+    torch::NoGradGuard ng;
+    for (auto& p : m->parameters()) p.normal_(0, 0.1);
+  }
+  m->eval();
+  return m;
+}
+
 }  // namespace
 
 TEST(Cotpc, ParameterCountsEqualTheReference) {
@@ -99,13 +123,7 @@ TEST(Cotpc, TrainingForwardAndLossMatchTheReference) {
   const auto out = net.transformer()->forward(get(d, "states"), get(d, "actions"), get(d, "timesteps"), get(d, "cutoff"));
   EXPECT_TRUE(torch::allclose(out.actions, get(d, "act"), 1e-5, 1e-5)) << (out.actions - get(d, "act")).abs().max();
   EXPECT_TRUE(torch::allclose(out.key_states, get(d, "key_states"), 1e-5, 1e-5));
-  ig::policy::WindowBatch b;
-  b.states = get(d, "states");
-  b.actions = get(d, "actions");
-  b.timesteps = get(d, "timesteps");
-  b.lengths = get(d, "lengths");
-  b.key_cutoff = get(d, "cutoff");
-  b.key_states = get(d, "key_targets");
+  const auto b = fixture_batch(d);
   const auto l = net.loss(b);
   EXPECT_NEAR(l.action.item<double>(), get(d, "action_loss").item<double>(), 1e-6);
   EXPECT_NEAR(l.key.item<double>(), get(d, "key_loss").item<double>(), 1e-6);
@@ -123,12 +141,7 @@ TEST(Cotpc, EvaluationForwardMatchesTheReference) {
 TEST(Cotpc, ForwardLastEqualsTheLastRowOfTheFullForward) {
   torch::manual_seed(1);
   PolicyConfig c = fixture_config();
-  Cotpc m(c);
-  {
-    torch::NoGradGuard ng;
-    for (auto& p : m->parameters()) p.normal_(0, 0.1);
-  }
-  m->eval();
+  Cotpc m = random_model(c);
   for (int64_t L : {1, 4, 10}) {
     const auto s = torch::randn({2, L, c.state_dim});
     const auto a = torch::randn({2, L, c.action_dim});
@@ -142,12 +155,7 @@ TEST(Cotpc, ForwardLastEqualsTheLastRowOfTheFullForward) {
 TEST(Cotpc, MasksHideWhatTheReferenceHides) {
   torch::manual_seed(2);
   PolicyConfig c = fixture_config();
-  Cotpc m(c);
-  {
-    torch::NoGradGuard ng;
-    for (auto& p : m->parameters()) p.normal_(0, 0.1);
-  }
-  m->eval();
+  Cotpc m = random_model(c);
   const int64_t L = c.context;
   auto s = torch::randn({1, L, c.state_dim});
   auto a = torch::randn({1, L, c.action_dim});
@@ -197,13 +205,7 @@ TEST(Cotpc, OneAdamWStepMatchesTheReference) {
   load_weights(*net.transformer(), d, "weights/");
   net.module().train();
   auto opt = ig::policy::make_optimizer(net, c);
-  ig::policy::WindowBatch b;
-  b.states = get(d, "states");
-  b.actions = get(d, "actions");
-  b.timesteps = get(d, "timesteps");
-  b.lengths = get(d, "lengths");
-  b.key_cutoff = get(d, "cutoff");
-  b.key_states = get(d, "key_targets");
+  const auto b = fixture_batch(d);
   opt->zero_grad();
   net.loss(b).total.backward();
   opt->step();
