@@ -1,11 +1,13 @@
 // `infoground concepts`: key-state descriptions and their paraphrases from a
 // language model behind an OpenAI-compatible API (docs/concepts-llm.md).
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "cli/command.h"
 #include "concepts/chat_client.h"
 #include "concepts/llm_concepts.h"
+#include "core/error.h"
 #include "core/output_claim.h"
 
 namespace {
@@ -45,8 +47,22 @@ void setup(CLI::App& app) {
   sub->callback([a] {
     const ig::OutputClaim claim({{"--out", a->out}}, {});  // an unwritable --out fails now, not after minutes of LLM calls
     ig::ChatClient client(a->endpoint);
-    client.on_retry([](const std::string& note) { std::fprintf(stderr, "infoground: %s\n", note.c_str()); });
-    const ig::ConceptSpec spec = ig::concepts_from_llm(client, a->request);
+    // Messages may quote a server's reply, and a server may echo the key:
+    // the key never reaches the terminal.
+    const char* key_env = std::getenv(a->endpoint.api_key_env.c_str());
+    const std::string key = key_env ? key_env : "";
+    auto redact = [key](std::string text) {
+      if (key.size() >= 4)
+        for (size_t at; (at = text.find(key)) != std::string::npos;) text.replace(at, key.size(), "[API key]");
+      return text;
+    };
+    client.on_retry([redact](const std::string& note) { std::fprintf(stderr, "infoground: %s\n", redact(note).c_str()); });
+    ig::ConceptSpec spec;
+    try {
+      spec = ig::concepts_from_llm(client, a->request);
+    } catch (const ig::Error& e) {
+      throw ig::Error(redact(e.what()));
+    }
     ig::write_concept_spec(a->out, spec);
     std::printf("wrote %s: %d key states x %d paraphrases (sample %d of %d chosen)\n", a->out.c_str(), spec.K(),
                 spec.M(), spec.source["chosen_sample"].get<int>() + 1, a->request.samples);

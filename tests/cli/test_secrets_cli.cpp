@@ -77,7 +77,7 @@ Leak run_concepts(const std::string& url, const fs::path& dir) {
 // A model whose every answer quotes the key back.
 FakeReply good_model(const json& body) {
   const std::string prompt = body["messages"][1]["content"];
-  if (prompt.find("intermediate states") != std::string::npos)
+  if (prompt.find("Name the ") != std::string::npos)  // the steps prompt (the paraphrase prompt also says "intermediate states")
     return completion({"{\"1\": \"Red cube grasped.\", \"2\": \"Red cube on the green cube.\"}"});
   return completion({"{\"1\": [\"Cube held.\", \"Cube in the gripper.\"], \"2\": [\"Red on green.\", \"Stacked.\"]}"});
 }
@@ -96,7 +96,7 @@ TEST(Secrets, TheKeyAppearsInNoOutputOnAnyPath) {
       {"500", [](const json&) { return error_reply(500, "internal error handling key " + kKey); }, 1},
       {"timeout", [](const json&) { return FakeReply{200, "{}", 2500, {}}; }, 1},
       {"malformed", [](const json&) { return FakeReply{200, "{\"choices\": [ {\"oops\": \"" + kKey + "\"", 0, {}}; }, 1},
-      {"not json at all", [](const json&) { return completion({"I will not answer, " + kKey}); }, 1},
+      {"not-json", [](const json&) { return completion({"I will not answer, " + kKey}); }, 1},
   };
   const fs::path base = fs::path(IG_BINARY_DIR) / "test_tmp" / ("secrets_" + std::to_string(getpid()));
   for (const auto& c : cases) {
