@@ -24,6 +24,10 @@ void run(const Args& a) {
   const ig::DemoReader r(a.file);
   if (a.episode >= r.size()) ig::fail("--episode", std::to_string(a.episode) + " out of range (file has " + std::to_string(r.size()) + ")");
   if (!a.render_out.empty() && a.render_out == a.file) ig::fail("--render-out", "must differ from the input file");
+  if (!r.layout(0).articulations.empty())  // ManiSkill3's named states are another simulator's (PhysX) state
+    ig::fail(a.file, r.layout(0).group + "/env_states",
+             "ManiSkill3 states cannot be re-simulated in our MuJoCo scenes; `infoground demos render` places each "
+             "recorded state instead");
   std::unique_ptr<ig::sim::Env> env = ig::sim::make_env(r.task());
   std::optional<ig::DemoWriter> writer;
   std::optional<ig::sim::RenderOptions> ro;

@@ -55,6 +55,10 @@ ConceptSpec concept_spec_from_json(const json& j, const std::string& where) {
     Concept out;
     out.description = str(c, "description", f + ".description", true);
     out.event = str(c, "event", f + ".event", false);
+    if (c.contains("outside_event")) {
+      out.outside_event_set = true;
+      if (!c.at("outside_event").is_null()) out.outside_event = str(c, "outside_event", f + ".outside_event", true);
+    }
     if (!c.contains("paraphrases")) fail(where, f + ".paraphrases", "missing field");
     const auto& ps = c.at("paraphrases");
     if (!ps.is_array()) fail(where, f + ".paraphrases", "expected an array of strings");
@@ -73,6 +77,7 @@ json to_json(const ConceptSpec& s) {
   for (const auto& c : s.concepts) {
     json o = {{"description", c.description}, {"paraphrases", c.paraphrases}};
     if (!c.event.empty()) o["event"] = c.event;
+    if (c.outside_event_set) o["outside_event"] = c.outside_event.empty() ? json(nullptr) : json(c.outside_event);
     cs.push_back(o);
   }
   return {{"version", ConceptSpec::kVersion}, {"task", s.task},         {"task_text", s.task_text},

@@ -13,6 +13,14 @@ struct Concept {
   std::string description;               // the step, e.g. "Robotic arm has securely grasped the cube."
   std::vector<std::string> paraphrases;  // M >= 1 alternative wordings (the description is not among them)
   std::string event;                     // ground-truth event, e.g. "first:is_grasped"; "" if none
+  // The event that applies to outside demos (recorded elsewhere, e.g. by
+  // ManiSkill3, where no expert phases exist): "first:is_grasped" etc.
+  // resolved on the state-derived flags `demos render` writes.
+  // outside_event_set false: the field is absent and `event` applies if it
+  // needs no phase; set with an empty string (JSON null): no event applies,
+  // the concept cannot be scored on outside demos.
+  std::string outside_event;
+  bool outside_event_set = false;
 };
 
 struct ConceptSpec {

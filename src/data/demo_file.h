@@ -27,12 +27,20 @@ struct TrajectoryLayout {
   std::string group;       // "traj_<id>"
   int64_t length = 0;      // T (number of actions)
   int64_t action_dim = 0;  // A
-  int64_t obs_dim = 0;     // D
+  int64_t obs_dim = 0;     // D; 0 when no flat obs is stored (see obs_stored)
+  // How the file stores observations: "flat" ([T+1, D] dataset), "empty
+  // group" (ManiSkill3 with obs_mode "none": an `obs` group with no
+  // members), "absent" (no `obs` at all). Only "flat" carries obs.
+  std::string obs_stored = "flat";
   int64_t state_dim = 0;   // E (after concatenating nested env_states)
   // Datasets whose columns make up env_states, in concatenation order:
   // {"env_states"} for a flat array, else e.g. "env_states/actors/cube",
   // ..., "env_states/articulations/panda" (ManiSkill3).
   std::vector<std::string> state_parts;
+  std::vector<int64_t> state_part_dims;  // columns of each part, same order
+  // ManiSkill3 nested states: the names under env_states/actors and
+  // env_states/articulations (the robot), name order; empty for flat states.
+  std::vector<std::string> actors, articulations;
   bool has_rewards = false;
   bool has_phase = false;
   std::vector<std::string> flags;  // infos/<flag> names, name order

@@ -124,16 +124,30 @@ TrajectoryLayout DemoReader::Impl::validate(const std::string& group) const {
   L.action_dim = a[1];
   const std::string rows = "[" + std::to_string(L.length + 1) + ", D] (T+1 rows)";
 
-  if (h5::is_group(g.get(), "obs"))
-    fail(path, group + "/obs", "is a group (image/dict observation mode); only flat state obs [T+1, D] is supported");
-  const auto o = dataset_shape("obs");
-  if (o.size() != 2 || o[0] != L.length + 1 || o[1] < 1) bad_shape("obs", rows, o);
-  L.obs_dim = o[1];
+  // ManiSkill3 recorders with obs_mode "none" (the motion planners' default)
+  // leave an empty `obs` group; others write no `obs` at all. Both mean "no
+  // observation stored": the states are still there.
+  if (!h5::link_exists(g.get(), "obs")) {
+    L.obs_stored = "absent";
+  } else if (h5::is_group(g.get(), "obs")) {
+    h5::Handle og = h5::open_group(g.get(), "obs", path);
+    if (!h5::child_names(og.get()).empty())
+      fail(path, group + "/obs", "is a non-empty group (image/dict observation mode); only flat state obs [T+1, D] is supported");
+    L.obs_stored = "empty group";
+  } else {
+    const auto o = dataset_shape("obs");
+    if (o.size() != 2 || o[0] != L.length + 1 || o[1] < 1) bad_shape("obs", rows, o);
+    L.obs_dim = o[1];
+  }
 
   if (h5::is_group(g.get(), "env_states")) {
     h5::Handle sg = h5::open_group(g.get(), "env_states", path);
     collect_state_parts(sg.get(), "env_states", L.state_parts);
     if (L.state_parts.empty()) fail(path, group + "/env_states", "group holds no datasets");
+    for (const auto& part : L.state_parts) {
+      if (part.rfind("env_states/actors/", 0) == 0) L.actors.push_back(part.substr(18));
+      if (part.rfind("env_states/articulations/", 0) == 0) L.articulations.push_back(part.substr(25));
+    }
   } else {
     L.state_parts = {"env_states"};
   }
@@ -141,6 +155,7 @@ TrajectoryLayout DemoReader::Impl::validate(const std::string& group) const {
     const auto s = dataset_shape(part);
     if (s.size() != 2 || s[0] != L.length + 1) bad_shape(part, "[" + std::to_string(L.length + 1) + ", k]", s);
     L.state_dim += s[1];
+    L.state_part_dims.push_back(s[1]);
   }
 
   const auto su = dataset_shape("success");
@@ -262,7 +277,7 @@ Episode DemoReader::read(int64_t i, bool with_frames) const {
   const std::string& file = impl_->path;
   h5::Handle g = h5::open_group(impl_->file.get(), L.group, file);
   ep.actions = h5::read_floats(g.get(), "actions", file, L.group);
-  ep.obs = h5::read_floats(g.get(), "obs", file, L.group);
+  ep.obs = L.obs_stored == "flat" ? h5::read_floats(g.get(), "obs", file, L.group) : Array<float>({L.length + 1, 0});
   ep.env_states = impl_->read_env_states(g.get(), L);
   ep.success = h5::read_bools(g.get(), "success", file, L.group);
   if (L.has_rewards) ep.rewards = h5::read_floats(g.get(), "rewards", file, L.group).data;

@@ -20,6 +20,7 @@ nlohmann::json one_or_list(const std::set<int64_t>& v) {
 nlohmann::json summarize_demos(const DemoReader& r) {
   std::vector<int64_t> lengths;
   std::set<int64_t> obs_dims, action_dims, state_dims;
+  std::set<std::string> obs_stored, actors, articulations;
   std::map<std::string, int64_t> styles;
   std::map<std::string, std::pair<int64_t, int64_t>> flags;  // episodes having it, true at end
   struct Cam {
@@ -30,7 +31,10 @@ nlohmann::json summarize_demos(const DemoReader& r) {
   for (int64_t i = 0; i < r.size(); ++i) {
     const TrajectoryLayout& L = r.layout(i);
     lengths.push_back(L.length);
-    obs_dims.insert(L.obs_dim);
+    if (L.obs_stored == "flat") obs_dims.insert(L.obs_dim);
+    obs_stored.insert(L.obs_stored);
+    actors.insert(L.actors.begin(), L.actors.end());
+    articulations.insert(L.articulations.begin(), L.articulations.end());
     action_dims.insert(L.action_dim);
     state_dims.insert(L.state_dim);
     with_phase += L.has_phase;
@@ -58,7 +62,10 @@ nlohmann::json summarize_demos(const DemoReader& r) {
                       {"task", r.task()},
                       {"episodes", r.size()},
                       {"length", {{"min", sorted.front()}, {"median", median}, {"max", sorted.back()}}},
-                      {"obs_dim", one_or_list(obs_dims)},
+                      {"obs_dim", obs_dims.empty() ? nlohmann::json(nullptr) : one_or_list(obs_dims)},
+                      {"obs_stored", std::vector<std::string>(obs_stored.begin(), obs_stored.end())},
+                      {"actors", std::vector<std::string>(actors.begin(), actors.end())},
+                      {"articulations", std::vector<std::string>(articulations.begin(), articulations.end())},
                       {"action_dim", one_or_list(action_dims)},
                       {"state_dim", one_or_list(state_dims)},
                       {"styles", styles},
@@ -99,6 +106,21 @@ std::string format_demo_summary(const nlohmann::json& s) {
     << s["length"]["max"] << "\n";
   o << "  obs dim " << s["obs_dim"].dump() << ", action dim " << s["action_dim"].dump() << ", state dim "
     << s["state_dim"].dump() << "\n";
+  for (const auto& how : s["obs_stored"]) {
+    // What a missing observation is, said plainly (an empty group is not an image mode).
+    if (how == "empty group")
+      o << "  obs: none stored (traj_*/obs is an empty group: recorded with obs_mode \"none\"; "
+           "`infoground demos render` derives state obs from env_states)\n";
+    else if (how == "absent")
+      o << "  obs: none stored (no traj_*/obs dataset; `infoground demos render` derives state obs from env_states)\n";
+  }
+  if (!s["articulations"].empty()) {
+    o << "  env_states: articulations";
+    for (const auto& a : s["articulations"]) o << " " << a.get<std::string>();
+    o << "; actors";
+    for (const auto& a : s["actors"]) o << " " << a.get<std::string>();
+    o << "\n";
+  }
   o << "  success at last step: " << s["success_at_end"] << " (" << pct(s["success_at_end"].get<int64_t>()) << ")\n";
   o << "  styles:";
   for (const auto& [name, c] : s["styles"].items()) o << " " << name << " " << c.get<int64_t>();
@@ -118,7 +140,8 @@ std::string format_demo_summary(const nlohmann::json& s) {
     o << "  phases: none\n";
   }
   if (s["frames"].is_null()) {
-    o << "  frames: none stored (demos replay --render-out can render them)\n";
+    o << (s["articulations"].empty() ? "  frames: none stored (demos replay --render-out can render them)\n"
+                                      : "  frames: none stored (demos render can render the recorded states)\n");
   } else {
     for (const auto& [name, c] : s["frames"]["cameras"].items()) {
       char b[64];

@@ -20,7 +20,7 @@ struct Episode {
   std::string control_mode = "pd_joint_delta_pos";
 
   Array<float> actions;     // [T, A]
-  Array<float> obs;         // [T+1, D] flat state observation
+  Array<float> obs;         // [T+1, D] flat state observation; D = 0 when the file stores none
   Array<float> env_states;  // [T+1, E] full simulator state (replay)
   std::vector<uint8_t> success;  // [T]
   std::vector<float> rewards;    // [T] or empty

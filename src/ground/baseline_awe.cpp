@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "data/obs_layout.h"
 #include "data/obs_stats.h"
 #include "ground/baselines.h"
 
@@ -82,10 +83,10 @@ Keys baseline_awe(const GroundingInput& in, const BaselineOptions& opt) {
   ObsStats st;
   if (opt.awe_space == "obs") {
     st = obs_stats(in.episodes);
-  } else if (D < 28) {
-    fail(in.demos_path, "obs", "awe in 'ee' space reads tcp xyz from obs[25..27]; obs has only " + std::to_string(D) +
-                                   " dims (use --awe-space obs)");
   }
+  // The TCP position's columns differ between ManiSkill2 and ManiSkill3
+  // layouts: looked up by env id, never assumed (an unknown layout is an error).
+  const int64_t tcp = opt.awe_space == "ee" ? tcp_position_column(in.env_id, D, in.demos_path) : 0;
   for (int64_t i = 0; i < in.N(); ++i) {
     const Episode& ep = in.episodes[i];
     const int64_t L = ep.obs.dim(0);
@@ -93,7 +94,7 @@ Keys baseline_awe(const GroundingInput& in, const BaselineOptions& opt) {
     if (opt.awe_space == "ee") {
       x = Array<float>({L, 3});
       for (int64_t t = 0; t < L; ++t)
-        for (int d = 0; d < 3; ++d) x.at(t, d) = ep.obs.at(t, 25 + d);
+        for (int d = 0; d < 3; ++d) x.at(t, d) = ep.obs.at(t, tcp + d);
     } else {
       x = Array<float>({L, D});
       for (int64_t t = 0; t < L; ++t)

@@ -21,6 +21,7 @@ GroundingInput load_grounding_input(const std::string& demos_path, const std::st
   DemoReader demos(demos_path);
   if (demos.size() == 0) fail(demos_path, "episodes", "the demo file has no episodes");
   in.task = demos.task();
+  in.env_id = demos.env_id();
   if (in.spec.task != in.task)
     fail(concepts_path, "task", "is '" + in.spec.task + "', the demo file " + demos_path + " is " + in.task);
   in.phase_names = expert_phase_names(demos.env_info(), demos_path);
@@ -30,6 +31,11 @@ GroundingInput load_grounding_input(const std::string& demos_path, const std::st
     prog.advance();
   }
   prog.finish();
+  for (int64_t i = 0; i < demos.size(); ++i)
+    if (demos.layout(i).obs_stored != "flat")
+      fail(demos_path, demos.layout(i).group + "/obs",
+           "no observations stored (" + demos.layout(i).obs_stored +
+               "); `infoground demos render` derives them from env_states");
   for (int64_t i = 0; i < in.N(); ++i)
     if (in.spec.K() > in.episodes[i].length() + 1)
       fail(demos_path, "episode " + std::to_string(in.episodes[i].episode_id),

@@ -25,6 +25,7 @@ namespace ig {
 struct GroundingInput {
   std::string demos_path, concepts_path, scores_path;  // scores_path "" if none
   std::string task;                                    // demo file's task, e.g. "PickCube"
+  std::string env_id;                                  // demo file's env id, e.g. "PickCube-v1" (obs layout)
   std::vector<std::string> phase_names;                // env_info.expert_phases (may be empty)
   std::vector<Episode> episodes;                       // N, demo-file order, no frames
   ConceptSpec spec;
@@ -50,7 +51,7 @@ Keys empty_keys(const GroundingInput& in, const std::string& method, const nlohm
 struct BaselineOptions {
   double logit_scale = -1;        // tau for f^c; < 0: the scores file's own
   // awe
-  std::string awe_space = "ee";   // "ee": end-effector (tcp) xyz, obs[25..27], metres; "obs": standardised obs
+  std::string awe_space = "ee";   // "ee": end-effector (tcp) xyz (column from data/obs_layout.h), metres; "obs": standardised obs
   double awe_error = 0.01;        // max per-frame Euclidean reconstruction error, in the space's units
   // uvd
   int uvd_smooth = 3;             // moving-average window (frames) on the distance curve

@@ -146,3 +146,92 @@ TEST(DemosCli, InfoAndReplayRejectBrokenFiles) {
   EXPECT_FALSE(fs::exists(ws / "r.h5"));
   EXPECT_EQ(ws.files_under(""), 1);  // lonely.h5 only
 }
+
+// Real ManiSkill3 recordings (tests/fixtures/maniskill3/): info on every one,
+// render -> ground -> ground-eval on PickCube-v1, and the refusals.
+namespace {
+const std::string kMs3 = std::string(IG_SOURCE_DIR) + "/tests/fixtures/maniskill3/";
+const std::string kMs3Pick = kMs3 + "PickCube-v1_20241202_082132.h5";
+}  // namespace
+
+TEST(DemosCli, InfoDescribesManiSkill3FilesAsRecorded) {
+  Workspace ws;
+  for (const char* f : {"PickCube-v1_20241202_082132.h5", "StackCube-v1_20241130_220123.h5",
+                        "PegInsertionSide-v1_20241130_220352.h5", "ridgebackur10e_PickCube-v1_20241206_124916.h5"}) {
+    CliRun i = ws.run("demos info " + kMs3 + f);
+    ASSERT_EQ(i.code, 0) << f << ": " << i.err;
+    EXPECT_NE(i.out.find("obs dim null"), std::string::npos) << i.out;
+    EXPECT_NE(i.out.find("obs: none stored (traj_*/obs is an empty group"), std::string::npos) << i.out;
+    EXPECT_EQ(i.out.find("image"), std::string::npos) << i.out;
+  }
+  CliRun i = ws.run("demos info " + kMs3 + "ridgebackur10e_PickCube-v1_20241206_124916.h5");
+  EXPECT_NE(i.out.find("articulations ridgebackur10e"), std::string::npos) << i.out;
+}
+
+TEST(DemosCli, RenderGroundAndEvalAManiSkill3File) {
+  Workspace ws;
+  const std::string out = ws / "r/pick.h5";
+  fs::create_directories(ws / "r");
+  // Before rendering there is nothing to ground on: said in one line.
+  expect_one_line_error(ws.run("ground --demos " + kMs3Pick + " --concepts " + IG_SOURCE_DIR +
+                               "/concepts/PickCube.json --method awe --out " + ws / "k0.json"),
+                        "traj_0/obs: no observations stored (empty group); `infoground demos render`");
+  CliRun r = ws.run("demos render --demos " + kMs3Pick + " --out " + out + " --res 32");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("state transfer (PickCube-v1, robot panda)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("found in 10/10 episodes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("both fingers in contact in our scene there: 10/10"), std::string::npos) << r.out;
+  EXPECT_EQ(ws.files_under("r"), 2);
+  {
+    ig::DemoReader back(out);
+    ASSERT_EQ(back.size(), 10);
+    EXPECT_EQ(back.env_id(), "PickCube-v1");
+    EXPECT_TRUE(back.has_frames());
+    EXPECT_EQ(back.layout(0).obs_dim, 42);
+    EXPECT_EQ(back.layout(0).flags, (std::vector<std::string>{"is_grasped", "success"}));
+    const ig::Episode e = back.read(0, true);
+    EXPECT_EQ(e.frames.shape, (std::vector<int64_t>{75, 32, 32, 3}));
+    EXPECT_EQ(e.success, ig::DemoReader(kMs3Pick).read(0).success);
+    EXPECT_EQ(back.env_info()["state_parts"].size(), 4u);
+    EXPECT_EQ(back.meta()["render"]["state_transfer"]["with_recorded_grasp"], 10);
+  }
+  const std::string keys = ws / "keys.json";
+  CliRun g = ws.run("ground --demos " + out + " --concepts " + IG_SOURCE_DIR + "/concepts/PickCube.json --method awe --out " + keys);
+  ASSERT_EQ(g.code, 0) << g.err;
+  CliRun e = ws.run("ground-eval --keys " + keys + " --demos " + out);
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.out.find("measured against state-derived events first:is_grasped, first:success"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("not scored: concept 0 \"Robotic arm positioned above the cube.\": the spec says no event applies"),
+            std::string::npos)
+      << e.out;
+  CliRun ej = ws.run("ground-eval --json --keys " + keys + " --demos " + out);
+  ASSERT_EQ(ej.code, 0) << ej.err;
+  const nlohmann::json j = nlohmann::json::parse(ej.out);
+  EXPECT_EQ(j["unscored_concepts"].size(), 3u);
+  EXPECT_EQ(j["per_concept"].size(), 2u);
+}
+
+TEST(DemosCli, RenderRefusesWhatDoesNotFitAndWritesNothing) {
+  Workspace ws;
+  const std::string out = " --out " + ws / "o/x.h5";
+  fs::create_directories(ws / "o");
+  expect_one_line_error(ws.run("demos render --demos " + kMs3 + "PegInsertionSide-v1_20241130_220352.h5" + out),
+                        "object sizes missing");
+  expect_one_line_error(ws.run("demos render --demos " + kMs3 + "ridgebackur10e_PickCube-v1_20241206_124916.h5" + out),
+                        "robot 'ridgebackur10e' is not the Panda");
+  expect_one_line_error(ws.run("demos render --demos " + kShared + "/fixtures/real-demos/edge_cases/"
+                               "ms3_unclosed_PickCube-v1_20241206_140135.h5" + out),
+                        "not a readable HDF5 file");
+  expect_one_line_error(ws.run("demos render --demos " + kShared + "/fixtures/real-demos/edge_cases/ms3_truncated_96B.h5" + out),
+                        "not a readable HDF5 file");
+  // The same real file under an environment id we have no scene for.
+  fs::copy_file(kMs3Pick, ws / "push.h5");
+  nlohmann::json j = nlohmann::json::parse(slurp(ig::demo_json_path(kMs3Pick)));
+  j["env_info"]["env_id"] = "PushCube-v1";
+  std::ofstream(ws / "push.json") << j.dump();
+  expect_one_line_error(ws.run("demos render --demos " + ws / "push.h5" + out), "no scene of ours for 'PushCube-v1'");
+  // ManiSkill2-Sim2Real's PickCube-v3 (flat states) has no scene of ours either.
+  expect_one_line_error(ws.run("demos render --demos " + kReal + out), "no scene of ours for 'PickCube-v3'");
+  expect_one_line_error(ws.run("demos replay " + kMs3Pick), "ManiSkill3 states cannot be re-simulated");
+  EXPECT_EQ(ws.files_under("o"), 0);
+}

@@ -57,3 +57,27 @@ TEST(ConceptSpec, WrongVersionAndNotJson) {
             std::string::npos);
   EXPECT_NE(error_of(write_tmp("bad.json", "{")).find("not valid JSON"), std::string::npos);
 }
+
+TEST(ConceptSpec, OutsideEventRoundTripsAndOldSpecsStillRead) {
+  const std::string p = write_tmp("outside.json", R"({"version": 1, "task": "PickCube", "concepts": [
+    {"description": "above", "paraphrases": ["a"], "event": "enter:above_cube", "outside_event": null},
+    {"description": "grasped", "paraphrases": ["b"], "event": "first:is_grasped", "outside_event": "first:is_grasped"},
+    {"description": "placed", "paraphrases": ["c"], "event": "first:success"}]})");
+  const ig::ConceptSpec s = ig::read_concept_spec(p);
+  EXPECT_TRUE(s.concepts[0].outside_event_set);
+  EXPECT_EQ(s.concepts[0].outside_event, "");
+  EXPECT_EQ(s.concepts[1].outside_event, "first:is_grasped");
+  EXPECT_FALSE(s.concepts[2].outside_event_set);  // absent: `event` applies if it needs no phase
+  const nlohmann::json j = ig::to_json(s);
+  EXPECT_TRUE(j["concepts"][0]["outside_event"].is_null());
+  EXPECT_EQ(j["concepts"][1]["outside_event"], "first:is_grasped");
+  EXPECT_FALSE(j["concepts"][2].contains("outside_event"));
+  const std::string bad = write_tmp("outside_bad.json", R"({"version": 1, "task": "PickCube", "concepts": [
+    {"description": "above", "paraphrases": ["a"], "outside_event": 3}]})");
+  EXPECT_NE(error_of(bad).find("concepts[0].outside_event: expected a string"), std::string::npos) << error_of(bad);
+  // Every bundled spec says, per concept, what applies to outside demos.
+  for (const char* task : {"PickCube", "StackCube", "PegInsertionSide"}) {
+    const ig::ConceptSpec b = ig::read_concept_spec(ig::bundled_concept_path(task));
+    for (const auto& c : b.concepts) EXPECT_TRUE(c.outside_event_set) << task << ": " << c.description;
+  }
+}

@@ -30,6 +30,7 @@ ig::ConceptSpec spec_with(int K, int M = 1) {
 ig::GroundingInput toy_input(int n, int K = 5) {
   ig::GroundingInput in;
   in.task = "PickCube";
+  in.env_id = "PickCube-v0";
   in.demos_path = "toy.h5";
   in.phase_names = ig::toy::phases();
   in.spec = spec_with(K);
@@ -143,14 +144,45 @@ TEST(Baselines, AweForcesGripperChanges) {
   // A straight path with the gripper closing at t = 4: the only waypoint found.
   ig::GroundingInput in;
   in.task = "PickCube";
+  in.env_id = "PickCube-v0";
   in.spec = spec_with(1);
-  ig::Episode ep = bare_episode(10, 28);
+  ig::Episode ep = bare_episode(10, 51);
   for (int64_t t = 0; t <= 10; ++t) ep.obs.at(t, 25) = 0.01f * t;
   for (int64_t t = 4; t < 10; ++t) ep.actions.at(t, 7) = -1.f;
   in.episodes = {ep};
   EXPECT_EQ(indices(ig::run_baseline("awe", in), 0), (std::vector<int64_t>{4}));
   in.episodes[0].actions = ig::Array<float>({10, 8}, 1.f);
   EXPECT_EQ(indices(ig::run_baseline("awe", in), 0), (std::vector<int64_t>{10}));  // nothing found: T
+}
+
+// A corner in the TCP path at t = 6, written where each layout keeps the TCP
+// (ManiSkill2 v0: column 25; ManiSkill3 PickCube-v1: column 19); the other
+// columns zig-zag. AWE must find the corner in both, and refuse layouts it
+// does not know instead of reading column 25.
+TEST(Baselines, AweReadsTheTcpWhereTheLayoutPutsIt) {
+  auto run = [](const std::string& env_id, int64_t D, int64_t tcp) {
+    ig::GroundingInput in;
+    in.task = "PickCube";
+    in.env_id = env_id;
+    in.demos_path = "outside.h5";
+    in.spec = spec_with(1);
+    ig::Episode ep = bare_episode(12, D);
+    for (int64_t t = 0; t <= 12; ++t) {
+      for (int64_t d = 0; d < D; ++d) ep.obs.at(t, d) = (t % 2) ? 0.5f : -0.5f;  // noise everywhere else
+      ep.obs.at(t, tcp) = 0.01f * static_cast<float>(t <= 6 ? t : 12 - t);
+      ep.obs.at(t, tcp + 1) = ep.obs.at(t, tcp + 2) = 0.f;
+    }
+    in.episodes = {ep};
+    ig::BaselineOptions o;
+    o.awe_error = 1e-3;
+    return indices(ig::run_baseline("awe", in, o), 0);
+  };
+  EXPECT_EQ(run("PickCube-v0", 51, 25), (std::vector<int64_t>{6}));
+  EXPECT_EQ(run("PickCube-v1", 42, 19), (std::vector<int64_t>{6}));
+  EXPECT_EQ(run("StackCube-v1", 48, 18), (std::vector<int64_t>{6}));
+  EXPECT_NE(error_of([&] { run("PickCube-v3", 61, 25); }).find("no known observation layout for 'PickCube-v3'"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { run("PickCube-v1", 51, 25); }).find("has 51 columns, but PickCube-v1"), std::string::npos);
 }
 
 TEST(Baselines, UvdSubgoalsOnAZigZag) {
