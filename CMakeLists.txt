@@ -65,12 +65,15 @@ target_include_directories(ig_concepts SYSTEM PUBLIC ${HTTPLIB_INCLUDE})
 ig_stage(vlm    DEPS ig_data ig_concepts)
 ig_stage(clip   TORCH DEPS ig_vlm ig_sim PNG::PNG ZLIB::ZLIB ${PCRE2_LIB})
 ig_stage(ground TORCH DEPS ig_vlm)
+find_package(OpenMP REQUIRED)  # policy: each data-parallel worker sets its own OpenMP thread count
+ig_stage(policy TORCH DEPS ig_ground ig_sim ZLIB::ZLIB OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+ig_stage(eval   TORCH DEPS ig_policy ig_sim)
 
 # The program. Subcommands register themselves (src/cli/command.h), so the
 # cli sources go straight into the executable where static registrars survive.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(infoground ${cli_srcs})
-target_link_libraries(infoground PRIVATE ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core CLI11::CLI11)
+target_link_libraries(infoground PRIVATE ig_eval ig_policy ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core CLI11::CLI11)
 
 # Tests: tests/<stage>/*.cpp become one executable per stage.
 enable_testing()
@@ -82,7 +85,7 @@ foreach(dir ${test_dirs})
     file(GLOB tsrcs CONFIGURE_DEPENDS ${dir}/*.cpp)
     set(libs ig_${stage})
     if(stage STREQUAL "cli")
-      set(libs ig_ground ig_clip ig_sim)
+      set(libs ig_eval ig_ground ig_clip ig_sim)
     endif()
     if(tsrcs AND (TARGET ig_${stage} OR stage STREQUAL "cli"))
       add_executable(test_${stage} ${tsrcs})
@@ -105,5 +108,6 @@ file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
 foreach(b ${bench_srcs})
   get_filename_component(bn ${b} NAME_WE)
   add_executable(${bn} ${b})
-  target_link_libraries(${bn} PRIVATE ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core benchmark::benchmark)
+  target_compile_definitions(${bn} PRIVATE IG_BENCH_DIR="${CMAKE_SOURCE_DIR}/bench")
+  target_link_libraries(${bn} PRIVATE ig_eval ig_policy ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core benchmark::benchmark)
 endforeach()
