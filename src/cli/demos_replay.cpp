@@ -30,6 +30,10 @@ void run(const Args& a) {
     claim.emplace(std::vector<ig::NamedPath>{{"--render-out", a.render_out},
                                              {"--render-out (its .json)", ig::demo_json_path(a.render_out)}},
                   std::vector<ig::NamedPath>{{"FILE", a.file}, {"FILE (its .json)", ig::demo_json_path(a.file)}});
+  if (!r.layout(0).articulations.empty())  // ManiSkill3's named states are another simulator's (PhysX) state
+    ig::fail(a.file, r.layout(0).group + "/env_states",
+             "ManiSkill3 states cannot be re-simulated in our MuJoCo scenes; `infoground demos render` places each "
+             "recorded state instead");
   std::unique_ptr<ig::sim::Env> env = ig::sim::make_env(r.task());
   std::optional<ig::DemoWriter> writer;
   std::optional<ig::sim::RenderOptions> ro;
