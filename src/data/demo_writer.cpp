@@ -157,8 +157,11 @@ void DemoWriter::commit() {
   for (const auto& [k, v] : m.extra.items()) j[k] = v;
   j["episodes"] = m.episodes;
   // The pair id ties the .h5 to this very .json (the readers compare them):
-  // a hash of the JSON's content, so equal runs still give equal bytes.
-  const std::string pair_id = sha256_hex(j.dump()).substr(0, 32);
+  // a hash of the JSON's content, so equal runs still give equal bytes --
+  // also under another file name (the dataset name is left out).
+  nlohmann::json content = j;
+  content.erase("dataset");
+  const std::string pair_id = sha256_hex(content.dump()).substr(0, 32);
   j["pair_id"] = pair_id;
   h5::write_string_attribute(m.file.get(), "pair_id", pair_id, m.h5_path);
   h5::close_file(m.file, m.h5_path);

@@ -28,5 +28,6 @@ with h5py.File(sys.argv[1], "r") as f:
 
         f[traj].visititems(visit)
         out[traj] = d
-    out["__attrs__"] = {k: int(v) for k, v in f.attrs.items()}
+    out["__attrs__"] = {k: (v.decode() if isinstance(v, bytes) else v if isinstance(v, str) else int(v))
+                        for k, v in f.attrs.items()}
 print(json.dumps(out))

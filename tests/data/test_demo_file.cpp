@@ -234,6 +234,7 @@ TEST(DemoFile, H5pySeesWhatWeWrote) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   nlohmann::json d = ig::read_json(out);
   EXPECT_EQ(d["__attrs__"]["version"], ig::kDemoFormatVersion);
+  EXPECT_EQ(d["__attrs__"]["pair_id"], ig::read_json(dir / "d.json")["pair_id"]);  // h5py sees the pair id the .json names
   for (const auto& ep : eps) {
     const auto& t = d["traj_" + std::to_string(ep.episode_id)];
     const int64_t T = ep.length();
