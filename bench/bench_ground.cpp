@@ -13,11 +13,17 @@
 // demos at 100 epochs. The default is a reduced version that fits a few
 // minutes on 2 cores. Every setting is printed with the results.
 //
+// The table's KSL-Net rows are the defaults and the paper's exact form
+// (`:paper`), each with and without the information boost; `--ksl-methods`
+// replaces them by any list of method specs (parse_method below), e.g.
+// "infoground:paper,smooth=0.25;infoground:est=difference".
+//
 //   bench_ground [--full] [--demos N] [--epochs E] [--seeds S]
 //                [--tasks PickCube,StackCube] [--presets low,medium,high]
 //                [--medium-tasks PegInsertionSide,TurnFaucet]
+//                [--ksl-methods "spec;spec"] [--baselines vlm-only,awe]
 //                [--ablation-demos N] [--ablation-epochs E] [--tau2 40]
-//                [--threads 2] [--no-table] [--no-ablation] [--no-speed] [--no-landscape]
+//                [--cache DIR] [--threads 2] [--no-table] [--no-ablation] [--no-speed] [--no-landscape]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -55,17 +61,19 @@ struct Args {
   int64_t ablation_demos = 200, ablation_epochs = 40;
   // A second f^c logit scale for the KSL-Net rows (0: none): the file's
   // τ = 100 leaves concepts stuck where f^c is flat (docs/ksl-net.md).
-  double tau2 = 40;
+  double tau2 = 0;
+  std::vector<std::string> ksl_methods;  // --ksl-methods: KSL-Net rows instead of ksl_rows' (';'-separated)
+  std::vector<std::string> baselines;    // --baselines: these instead of all
   bool convergence = false;  // a 200-epoch row against the table's epochs
   int threads = 2;
   bool table = true, ablation = true, speed = true, landscape = true;
   fs::path cache;
 };
 
-std::vector<std::string> split(const std::string& s) {
+std::vector<std::string> split(const std::string& s, char sep = ',') {
   std::vector<std::string> out;
   std::stringstream ss(s);
-  for (std::string x; std::getline(ss, x, ',');)
+  for (std::string x; std::getline(ss, x, sep);)
     if (!x.empty()) out.push_back(x);
   return out;
 }
@@ -92,6 +100,9 @@ Args parse(int argc, char** argv) {
     else if (f == "--ablation-demos") a.ablation_demos = std::stoll(next());
     else if (f == "--ablation-epochs") a.ablation_epochs = std::stoll(next());
     else if (f == "--tau2") a.tau2 = std::stod(next());
+    else if (f == "--ksl-methods") a.ksl_methods = split(next(), ';');
+    else if (f == "--baselines") a.baselines = split(next());
+    else if (f == "--cache") a.cache = next();
     else if (f == "--threads") a.threads = std::stoi(next());
     else if (f == "--no-table") a.table = false;
     else if (f == "--no-ablation") a.ablation = false;
@@ -166,19 +177,61 @@ Score evaluate(const TaskData& d, const Keys& k, double seconds) {
   return {m.overall.mae_frames, 100.0 * m.overall.within5, seconds};
 }
 
-// A method name with "@tau<X>" runs that KSL-Net method with f^c at τ = X.
+// A method name is a method, optionally followed by ":" and comma-separated
+// KSL-Net settings: `paper` (the paper's exact form, ksl_trainer.h
+// paper_variant), head=conv|mlp, length=own|interpolate, smooth=<σ_0 share>,
+// until=<share>, est=marginal|difference, li=<λ_i>, dt=, dt2=, epochs=,
+// tau=<f^c logit scale>. "@tau<X>" is short for tau=X. Plain "infoground"
+// and "ksl-vlm-only" run the defaults.
+struct MethodSpec {
+  std::string method;
+  ground::KslGroundOptions go;
+};
+
+MethodSpec parse_method(const std::string& name, const ground::KslTrainOptions& base) {
+  MethodSpec m;
+  m.go.train = base;
+  m.go.own_length = ground::KslGroundOptions{}.own_length;
+  std::string head = name, rest;
+  const auto at = head.find("@tau");
+  if (at != std::string::npos) {
+    m.go.logit_scale = std::stod(head.substr(at + 4));
+    head = head.substr(0, at);
+  }
+  const auto colon = head.find(':');
+  if (colon != std::string::npos) {
+    rest = head.substr(colon + 1);
+    head = head.substr(0, colon);
+  }
+  m.method = head;
+  auto& o = m.go.train;
+  for (const auto& kv : split(rest)) {
+    const auto eq = kv.find('=');
+    const std::string k = kv.substr(0, eq), v = eq == std::string::npos ? "" : kv.substr(eq + 1);
+    if (k == "paper") o = ground::paper_variant(o), m.go.own_length = false;
+    else if (k == "head") o.head = ground::parse_ksl_head(v);
+    else if (k == "length") m.go.own_length = v == "own";
+    else if (k == "smooth") o.fc_smooth = std::stod(v);
+    else if (k == "until") o.fc_smooth_until = std::stod(v);
+    else if (k == "est") o.info_estimator = ground::parse_info_estimator(v);
+    else if (k == "li") o.lambda_info = std::stod(v);
+    else if (k == "dt") o.dt = std::stod(v);
+    else if (k == "dt2") o.dt2 = std::stod(v);
+    else if (k == "epochs") o.epochs = std::stoll(v);
+    else if (k == "tau") m.go.logit_scale = std::stod(v);
+    else fail(name, "unknown setting '" + k + "'");
+  }
+  return m;
+}
+
 Score run_method(const TaskData& d, const std::string& name, const ground::KslTrainOptions& o) {
   const double t0 = now_s();
   Keys k;
-  const auto at = name.find("@tau");
-  const std::string method = name.substr(0, at);
-  if (ground::is_ksl_method(method)) {
-    ground::KslGroundOptions go;
-    go.train = o;
-    if (at != std::string::npos) go.logit_scale = std::stod(name.substr(at + 4));
-    k = ground::ground_ksl(method, d.in, go);
+  const MethodSpec m = parse_method(name, o);
+  if (ground::is_ksl_method(m.method)) {
+    k = ground::ground_ksl(m.method, d.in, m.go);
   } else {
-    k = run_baseline(method, d.in);
+    k = run_baseline(m.method, d.in);
   }
   return evaluate(d, k, now_s() - t0);
 }
@@ -212,18 +265,36 @@ std::vector<std::pair<std::string, std::string>> table_cells(const Args& a) {
   return cells;
 }
 
+// The KSL-Net rows of the table: the new defaults and the paper's exact
+// form, each with and without the information boost (and at τ2 when set).
+std::vector<std::string> ksl_rows(const Args& a) {
+  if (!a.ksl_methods.empty()) return a.ksl_methods;
+  std::vector<std::string> rows = {"infoground", "ksl-vlm-only", "infoground:paper", "ksl-vlm-only:paper"};
+  if (a.tau2 > 0) {
+    rows.push_back(tau_name("infoground:paper", a.tau2));
+    rows.push_back(tau_name("ksl-vlm-only:paper", a.tau2));
+  }
+  return rows;
+}
+
 void grounding_table(const Args& a, std::map<std::string, TaskData>& tasks) {
-  std::vector<std::string> methods = ground::ksl_method_names();
-  if (a.tau2 > 0)
-    for (const auto& m : ground::ksl_method_names()) methods.push_back(tau_name(m, a.tau2));
-  for (const auto& b : baseline_names()) methods.push_back(b);
+  std::vector<std::string> methods = ksl_rows(a);
+  for (const auto& b : a.baselines.empty() ? baseline_names() : a.baselines) methods.push_back(b);
   std::printf("\n## Grounding error against ground truth\n\n");
   std::printf("%lld demos per task, KSL-Net %lld epochs (batch 20, lr 5e-4, defaults otherwise), %lld seeds "
               "(seed s drives both the synthetic VLM and the network); mean ± sample sd over seeds. "
-              "MAE in frames at each trajectory's own length; within ±5 in %%. "
-              "`@tau%g`: the same KSL-Net method with f^c at logit scale %g instead of the file's 100.\n\n",
-              (long long)a.demos, (long long)a.epochs, (long long)a.seeds, a.tau2, a.tau2);
+              "MAE in frames at each trajectory's own length; within ±5 in %%. `:paper`: the paper's exact form "
+              "(mlp head, interpolation to the shortest demo, no f^c smoothing, marginal boost); `@tauX`: f^c at "
+              "logit scale X instead of the file's 100.\n\n",
+              (long long)a.demos, (long long)a.epochs, (long long)a.seeds);
   std::printf("| task | preset | method | MAE (frames) | within ±5 (%%) | seconds/run |\n|---|---|---|---|---|---|\n");
+  // Boost effect: every infoground row X paired with ksl-vlm-only X.
+  std::vector<std::string> boosted;
+  for (const auto& m : methods)
+    if (m.rfind("infoground", 0) == 0 &&
+        std::find(methods.begin(), methods.end(), "ksl-vlm-only" + m.substr(10)) != methods.end())
+      boosted.push_back(m);
+  const bool with_vlm = std::find(methods.begin(), methods.end(), "vlm-only") != methods.end();
   std::vector<std::string> summary;
   auto paired = [&](std::map<std::string, std::vector<double>>& mae, const std::string& x, const std::string& y) {
     std::vector<double> d;
@@ -249,17 +320,22 @@ void grounding_table(const Args& a, std::map<std::string, TaskData>& tasks) {
       std::printf("| %s | %s | %s | %s | %s | %s |\n", task.c_str(), preset.c_str(), m.c_str(), pm(mae[m]).c_str(),
                   pm(w5[m], "%.1f").c_str(), pm(secs[m], "%.1f").c_str());
     std::fflush(stdout);
-    std::string line = "| " + task + " | " + preset + " | " + paired(mae, "ksl-vlm-only", "infoground") + " | " +
-                       paired(mae, "vlm-only", "infoground");
-    if (a.tau2 > 0)
-      line += " | " + paired(mae, tau_name("ksl-vlm-only", a.tau2), tau_name("infoground", a.tau2)) + " | " +
-              paired(mae, "vlm-only", tau_name("infoground", a.tau2));
-    summary.push_back(line + " |");
+    std::string line = "| " + task + " | " + preset + " |";
+    for (const auto& m : boosted) {
+      line += " " + paired(mae, "ksl-vlm-only" + m.substr(10), m) + " |";
+      if (with_vlm) line += " " + paired(mae, "vlm-only", m) + " |";
+    }
+    summary.push_back(line);
   }
   std::printf("\n### Does the information boost help?\n\nMAE reduction in frames (positive = InfoGround better), "
-              "paired by seed.\n\n| task | preset | ksl-vlm-only − infoground | vlm-only − infoground |");
-  if (a.tau2 > 0) std::printf(" same at τ %g | vlm-only − infoground τ %g |", a.tau2, a.tau2);
-  std::printf("\n|---|---|---|---|%s\n", a.tau2 > 0 ? "---|---|" : "");
+              "paired by seed.\n\n| task | preset |");
+  for (const auto& m : boosted) {
+    std::printf(" ksl-vlm-only%s − %s |", m.substr(10).c_str(), m.c_str());
+    if (with_vlm) std::printf(" vlm-only − %s |", m.c_str());
+  }
+  std::printf("\n|---|---|");
+  for (size_t j = 0; j < boosted.size() * (with_vlm ? 2 : 1); ++j) std::printf("---|");
+  std::printf("\n");
   for (const auto& l : summary) std::printf("%s\n", l.c_str());
   std::fflush(stdout);
 }
@@ -282,36 +358,50 @@ void convergence(const Args& a, TaskData& d, const std::string& task) {
 }
 
 // Where does the information boost itself point? For each concept, the
-// boost term of every trajectory at its true key (normalised) shifted by a
-// common δ frames, over all trajectories at once. If the paper's premise
-// holds on these demos the minimum sits at δ = 0 (or within ±1).
+// boost term of every trajectory at its true key shifted by a common δ
+// frames, over all trajectories at once, per variant: the estimator
+// (marginal, difference) and the time axis (normalised to the shortest demo,
+// or each trajectory's own frames). If the paper's premise holds on these
+// demos the minimum sits at δ = 0 (or within ±1).
 void landscape(TaskData& d, const std::string& task) {
   set_scores(d, "medium", 0);  // grounding_features needs scores; only the states are used here
-  const ground::TrajectoryFeatures tf = ground::grounding_features(d.in, -1, LengthStrategy::Interpolate);
   const ground::KslTrainOptions def{};
-  const int64_t N = tf.N(), K = tf.K();
-  std::printf("\n## Information-boost landscape (%s, %lld demos, T = %lld, Δt %g, Δt' %g)\n\n"
-              "The boost term (mean over state dimensions, variance over all trajectories) with every trajectory's "
-              "key at its true normalised time + δ. The paper's premise is a minimum at δ = 0.\n\n| concept | δ at "
-              "the minimum |",
-              task.c_str(), (long long)N, (long long)tf.T, def.dt, def.dt2);
   const std::vector<int> deltas = {-8, -6, -4, -2, -1, 0, 1, 2, 4, 6, 8};
+  std::printf("\n## Information-boost landscape (%s, %lld demos, Δt %g, Δt' %g)\n\n"
+              "The boost term (mean over state dimensions, variance over all trajectories) with every trajectory's "
+              "key at its true time + δ frames (at the length the network sees). The paper's premise is a minimum "
+              "at δ = 0.\n\n| variant | concept | δ at the minimum |",
+              task.c_str(), (long long)d.in.N(), def.dt, def.dt2);
   for (int dl : deltas) std::printf(" δ=%+d |", dl);
-  std::printf("\n|---|---|");
+  std::printf("\n|---|---|---|");
   for (size_t j = 0; j < deltas.size(); ++j) std::printf("---|");
   std::printf("\n");
   torch::NoGradGuard ng;
-  for (int64_t k = 0; k < K; ++k) {
-    auto t = torch::empty({N, 1});
-    for (int64_t i = 0; i < N; ++i)
-      t[i][0] = to_normalized_index(static_cast<double>(d.truth[i][k]), tf.lengths[i], tf.T, LengthStrategy::Interpolate);
-    std::vector<double> v;
-    for (int dl = -8; dl <= 8; ++dl)
-      v.push_back(ground::loss_infoboost(tf.states, t + dl, def.dt, def.dt2).item<double>());
-    const int best = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin()) - 8;
-    std::printf("| %s | %+d |", d.in.spec.concepts[k].event.c_str(), best);
-    for (int dl : deltas) std::printf(" %.3f |", v[dl + 8]);
-    std::printf("\n");
+  for (const bool own : {false, true}) {
+    const ground::TrajectoryFeatures tf = ground::grounding_features(d.in, -1, LengthStrategy::Interpolate, own);
+    const int64_t N = tf.N(), K = tf.K();
+    for (const auto est : {ground::InfoEstimator::Marginal, ground::InfoEstimator::Difference}) {
+      const std::string variant = ground::info_estimator_name(est) + (own ? ", own length" : ", T = " +
+                                                                                              std::to_string(tf.T));
+      for (int64_t k = 0; k < K; ++k) {
+        auto t = torch::empty({N, 1});
+        for (int64_t i = 0; i < N; ++i)
+          t[i][0] = own ? static_cast<double>(d.truth[i][k])
+                        : to_normalized_index(static_cast<double>(d.truth[i][k]), tf.lengths[i], tf.T,
+                                              LengthStrategy::Interpolate);
+        // Shifted keys stay inside each trajectory (own length: not in its padding).
+        auto last = torch::tensor(tf.lengths, torch::kFloat).unsqueeze(1) - 1;
+        if (!own) last = torch::full_like(last, static_cast<double>(tf.T - 1));
+        std::vector<double> v;
+        for (int dl = -8; dl <= 8; ++dl)
+          v.push_back(
+              ground::loss_infoboost(tf.states, torch::min(t + dl, last), def.dt, def.dt2, est).item<double>());
+        const int best = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin()) - 8;
+        std::printf("| %s | %s | %+d |", variant.c_str(), d.in.spec.concepts[k].event.c_str(), best);
+        for (int dl : deltas) std::printf(" %.3f |", v[dl + 8]);
+        std::printf("\n");
+      }
+    }
   }
   std::fflush(stdout);
 }

@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
 # The paper's policy tables on our simulated tasks (docs/policy.md, "Tables"):
-# for each task, 500 demos -> synthetic-VLM scores -> key states from every
+# for each task, NUM demos -> synthetic-VLM scores -> key states from every
 # source -> BC, DT and CoTPC per key source x seeds under a named schedule
 # -> rollouts on the seen and unseen splits (TurnFaucet also zero-shot) ->
-# `policy table`. Every step skips outputs that already exist, and training
-# resumes, so the script can be stopped and run again.
+# `policy table`. Every step skips outputs that already exist and training
+# resumes, so the script can be stopped and run again; each model is
+# evaluated right after it is trained, so a stopped run leaves usable rows.
 # Usage: scripts/policy_tables.sh PROGRAM OUT_DIR
 #   env: TASKS ("PickCube StackCube"), SEEDS ("0 1 2"), SCHEDULE (cpu), NUM (500),
-#        SOURCES (keys for CoTPC), ARCHS ("bc dt"), PRESET (medium)
+#        SOURCES (keys for CoTPC), ARCHS ("bc dt"), PRESET (medium),
+#        EPISODES (per split; default the split's size in the paper's protocol),
+#        CURVE (models, e.g. "dt cotpc_infoground": every checkpoint of these is
+#        also evaluated on the seen split, for the learning curve)
 set -euo pipefail
 ig=${1:?program}
 out=${2:?output directory}
@@ -18,8 +22,32 @@ num=${NUM:-500}
 preset=${PRESET:-medium}
 sources=${SOURCES:-last-state manual-rules vlm-only ksl-vlm-only infoground oracle}
 archs=${ARCHS:-bc dt}
+curve=${CURVE:-}
+episodes=()
+[ -n "${EPISODES:-}" ] && episodes=(--episodes "$EPISODES")
 cd "$(dirname "$0")/.."
 results=()
+
+# evaluate MODEL_DIR on every split; with a CURVE match also every checkpoint
+evaluate() {
+  local dir=$1 name=$2
+  for split in $splits; do
+    local r="$dir/results_$split.json"
+    [ -f "$r" ] || "$ig" policy eval --model "$dir" --split "$split" --envs 25 "${episodes[@]}" --out "$r"
+    results+=("$r")
+  done
+  for c in $curve; do
+    [ "${name%_s*}" = "$c" ] || continue
+    for ck in "$dir"/checkpoint_*.json; do
+      local step
+      step=$(basename "$ck" .json); step=$((10#${step#checkpoint_}))
+      local r="$dir/curve_seen_$step.json"
+      [ -f "$r" ] || "$ig" policy eval --model "$dir" --split seen --checkpoint "$step" --envs 25 \
+        "${episodes[@]}" --out "$r"
+    done
+  done
+}
+
 for task in $tasks; do
   d="$out/$task"
   mkdir -p "$d"
@@ -37,23 +65,16 @@ for task in $tasks; do
   splits="seen unseen"
   [ "$task" = TurnFaucet ] && splits="seen unseen zero-shot"
   for seed in $seeds; do
-    models=()
     for arch in $archs; do
-      "$ig" policy train --demos "$demos" --arch "$arch" --schedule "$schedule" --seed "$seed" \
-        --out "$d/policy/${arch}_s$seed"
-      models+=("${arch}_s$seed")
+      m="$d/policy/${arch}_s$seed"
+      "$ig" policy train --demos "$demos" --arch "$arch" --schedule "$schedule" --seed "$seed" --out "$m"
+      evaluate "$m" "${arch}_s$seed"
     done
     for src in $sources; do
+      m="$d/policy/cotpc_${src}_s$seed"
       "$ig" policy train --demos "$demos" --keys "$d/keys_$src.json" --arch cotpc --schedule "$schedule" \
-        --seed "$seed" --out "$d/policy/cotpc_${src}_s$seed"
-      models+=("cotpc_${src}_s$seed")
-    done
-    for m in "${models[@]}"; do
-      for split in $splits; do
-        r="$d/policy/$m/results_$split.json"
-        [ -f "$r" ] || "$ig" policy eval --model "$d/policy/$m" --split "$split" --envs 25 --out "$r"
-        results+=("$r")
-      done
+        --seed "$seed" --out "$m"
+      evaluate "$m" "cotpc_${src}_s$seed"
     done
   done
 done

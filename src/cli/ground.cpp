@@ -16,6 +16,8 @@ namespace {
 
 struct GroundArgs {
   std::string demos, concepts, scores, method = "infoground", out, length = "interpolate";
+  std::string head = "mlp", info_estimator = "marginal";
+  bool paper = false;
   ig::ground::KslTrainOptions train;
   ig::BaselineOptions baseline;
   double logit_scale = -1;
@@ -34,11 +36,17 @@ void run(GroundArgs a) {
   // Option values first: a typo should not cost a data load.
   ig::ground::KslGroundOptions go;
   go.train = a.train;
+  go.train.head = ig::ground::parse_ksl_head(a.head);
+  go.train.info_estimator = ig::ground::parse_info_estimator(a.info_estimator);
+  if (a.paper) go.train = ig::ground::paper_variant(go.train);
+  if (a.paper && a.length == "own") a.length = "interpolate";
   go.logit_scale = a.logit_scale;
-  go.length = ig::parse_length_strategy(a.length == "pad" ? "reflect-pad" : a.length, "--length");
+  go.own_length = a.length == "own";
+  go.length = go.own_length ? ig::LengthStrategy::Interpolate
+                            : ig::parse_length_strategy(a.length == "pad" ? "reflect-pad" : a.length, "--length");
   if (ksl) {
     if (a.scores.empty()) ig::fail("--scores", "method '" + a.method + "' needs a scores file (infoground score)");
-    ig::ground::validate(go.train);
+    ig::ground::validate(go);
   }
   // Before the data load and training: an output that is an input, an
   // unwritable directory or a second run on it fails now, not after minutes.
@@ -99,8 +107,20 @@ void setup(CLI::App& app) {
   sub->add_option("--alternate", o.alternate_fraction,
                   "share of epochs in which entropy and order alternate by epoch (A.5)")
       ->capture_default_str();
-  sub->add_option("--length", a->length, "length normalisation: interpolate, truncate or pad (reflect)")
+  sub->add_option("--length", a->length,
+                  "length normalisation: own (none, needs --head conv), interpolate, truncate or pad (reflect)")
       ->capture_default_str();
+  sub->add_option("--head", a->head, "KSL-Net output head: conv (per-step logits) or mlp (the paper's)")
+      ->capture_default_str();
+  sub->add_option("--fc-smooth", o.fc_smooth, "annealed f^c smoothing: start width as a share of the length (0: off)")
+      ->capture_default_str();
+  sub->add_option("--fc-smooth-until", o.fc_smooth_until, "share of epochs over which the smoothing narrows to 0")
+      ->capture_default_str();
+  sub->add_option("--info-estimator", a->info_estimator, "information boost estimator: marginal (Eq. 7) or difference")
+      ->capture_default_str();
+  sub->add_flag("--paper", a->paper,
+                "the paper's exact form: mlp head, interpolate, no f^c smoothing, marginal boost "
+                "(overrides those four options)");
   sub->add_option("--logit-scale", a->logit_scale, "τ for f^c (default: the scores file's)");
   sub->add_option("--width", o.width, "KSL-Net conv channels")->capture_default_str();
   sub->add_option("--conv-layers", o.conv_layers, "KSL-Net conv layers")->capture_default_str();

@@ -42,8 +42,9 @@ RawGroundingInputs raw_grounding_inputs(const GroundingInput& in, double logit_s
   return raw;
 }
 
-TrajectoryFeatures grounding_features(const GroundingInput& in, double logit_scale, LengthStrategy length) {
-  return build_trajectory_features(raw_grounding_inputs(in, logit_scale), length, in.scores_path);
+TrajectoryFeatures grounding_features(const GroundingInput& in, double logit_scale, LengthStrategy length,
+                                      bool own_length) {
+  return build_trajectory_features(raw_grounding_inputs(in, logit_scale), length, in.scores_path, own_length);
 }
 
 }  // namespace ig::ground

@@ -20,6 +20,8 @@ RawGroundingInputs raw_grounding_inputs(const GroundingInput& in, double logit_s
 
 // raw_grounding_inputs + build_trajectory_features. logit_scale < 0: the
 // scores file's own.
-TrajectoryFeatures grounding_features(const GroundingInput& in, double logit_scale, LengthStrategy length);
+// own_length: no length normalisation (trajectory_features.h).
+TrajectoryFeatures grounding_features(const GroundingInput& in, double logit_scale, LengthStrategy length,
+                                      bool own_length = false);
 
 }  // namespace ig::ground

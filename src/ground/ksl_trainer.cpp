@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/runtime.h"
+#include "ground/fc_smoothing.h"
 #include "ground/grounding_inputs.h"
 #include "ground/loss_compat.h"
 #include "ground/loss_entropy.h"
@@ -34,6 +35,43 @@ void validate(const KslTrainOptions& o) {
   if (o.width < 1 || o.mlp_width < 1 || o.conv_layers < 1) fail("--width", "network widths must be >= 1");
   if (o.kernel < 1 || o.kernel % 2 == 0) fail("--kernel", "must be odd and >= 1");
   if (!(o.dropout >= 0 && o.dropout < 1)) fail("--dropout", "must be in [0, 1)");
+  if (!(o.fc_smooth >= 0)) fail("--fc-smooth", "must be >= 0");
+  if (!(o.fc_smooth_until >= 0 && o.fc_smooth_until <= 1)) fail("--fc-smooth-until", "must be in [0, 1]");
+}
+
+KslTrainOptions paper_variant(KslTrainOptions o) {
+  o.head = KslHead::Mlp;
+  o.fc_smooth = 0;
+  o.info_estimator = InfoEstimator::Marginal;
+  return o;
+}
+
+// [N] lengths as a tensor (the conv head's mask), [N, T] validity.
+static torch::Tensor length_tensor(const TrajectoryFeatures& data) {
+  return torch::tensor(data.lengths, torch::kLong);
+}
+
+static torch::Tensor valid_steps(const TrajectoryFeatures& data) {
+  // Resampled (or reflect-padded) rows are all content.
+  if (!data.own_length) return torch::ones({data.N(), data.T});
+  return (torch::arange(data.T).unsqueeze(0) < length_tensor(data).unsqueeze(1)).to(torch::kFloat);
+}
+
+// Logits for trajectories `idx`: at their own lengths (batch trimmed to its
+// longest) or at the normalised length.
+static torch::Tensor batch_logits(KslNet& net, const TrajectoryFeatures& data, const torch::Tensor& idx,
+                                  int64_t steps) {
+  auto x = data.features.index_select(0, idx).narrow(1, 0, steps);
+  if (!data.own_length) return net->forward(x, data.concepts);
+  return net->forward(x, data.concepts, length_tensor(data).index_select(0, idx));
+}
+
+// The longest trajectory among `idx` (own length), else T.
+static int64_t batch_steps(const TrajectoryFeatures& data, const int64_t* idx, int64_t n) {
+  if (!data.own_length) return data.T;
+  int64_t m = 1;
+  for (int64_t j = 0; j < n; ++j) m = std::max(m, data.lengths[idx[j]]);
+  return m;
 }
 
 void schedule_terms(const KslTrainOptions& o, int64_t epoch, bool& ent_on, bool& order_on) {
@@ -64,20 +102,23 @@ KslResult infer_ksl(KslNet& net, const TrajectoryFeatures& data) {
   const int64_t chunk = 256;
   for (int64_t s = 0; s < N; s += chunk) {
     const int64_t n = std::min(chunk, N - s);
-    auto p = torch::softmax(net->forward(data.features.narrow(0, s, n), data.concepts), -1);  // [n,K,T]
+    std::vector<int64_t> ids(n);
+    std::iota(ids.begin(), ids.end(), s);
+    const int64_t steps = batch_steps(data, ids.data(), n);
+    auto idx = torch::tensor(ids, torch::kLong);
+    auto p = torch::softmax(batch_logits(net, data, idx, steps), -1);  // [n,K,steps]
     auto th = soft_index(p);  // [n, K]
     for (int64_t i = 0; i < n; ++i)
       for (int64_t k = 0; k < K; ++k) {
         const double t = th[i][k].item<double>();
-        const int64_t j = std::clamp<int64_t>(std::llround(t), 0, data.T - 1);
+        const int64_t j = std::clamp<int64_t>(std::llround(t), 0, steps - 1);
         r.index_normalised[s + i][k] = j;
         // Map the continuous soft index, not its rounding at the normalised
         // length: with interpolation to the shortest demo one normalised
         // frame spans several of a long demo's frames.
-        r.index[s + i][k] =
-            to_own_row(std::clamp(t, 0.0, static_cast<double>(data.T - 1)), data.T, data.lengths[s + i], data.mode);
+        r.index[s + i][k] = own_row(data, s + i, t);
         r.soft_index[s + i][k] = t;
-        const int64_t a = std::max<int64_t>(0, j - kConfidenceRadius), b = std::min(data.T - 1, j + kConfidenceRadius);
+        const int64_t a = std::max<int64_t>(0, j - kConfidenceRadius), b = std::min(steps - 1, j + kConfidenceRadius);
         r.probability[s + i][k] = p[i][k].slice(0, a, b + 1).sum().item<double>();
       }
   }
@@ -100,6 +141,9 @@ KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
   no.kernel = o.kernel;
   no.mlp_width = o.mlp_width;
   no.dropout = o.dropout;
+  no.head = o.head;
+  if (data.own_length && o.head != KslHead::Conv)
+    fail("--length", "own (no length normalisation) needs --head conv: the mlp head outputs a fixed T");
   KslNet net(no);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr).weight_decay(o.weight_decay));
 
@@ -108,6 +152,14 @@ KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
   const int64_t total_steps = steps_per_epoch * o.epochs;
   std::vector<int64_t> order(N);
   std::iota(order.begin(), order.end(), 0);
+
+  // Annealed f^c smoothing: σ_0 in frames of the mean length the net sees.
+  const torch::Tensor valid = valid_steps(data);
+  const double mean_length =
+      data.own_length ? std::accumulate(data.lengths.begin(), data.lengths.end(), 0.0) / static_cast<double>(N)
+                      : static_cast<double>(data.T);
+  const double sigma0 = o.fc_smooth * mean_length;
+  const auto smooth_epochs = static_cast<int64_t>(std::llround(o.fc_smooth_until * static_cast<double>(o.epochs)));
 
   KslResult r;
   const auto t0 = std::chrono::steady_clock::now();
@@ -118,19 +170,23 @@ KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
     EpochLog log;
     schedule_terms(o, e, log.ent_on, log.order_on);
     shuffle(order, rng);
+    const double sigma = annealed_sigma(sigma0, e, smooth_epochs);
+    const torch::Tensor fc = sigma > 0 ? smooth_over_time(data.fc, valid, sigma) : data.fc;
     for (int64_t s = 0; s < steps_per_epoch; ++s, ++step) {
       const double lr = 0.5 * o.lr * (1.0 + std::cos(M_PI * static_cast<double>(step) / total_steps));
       for (auto& g : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
       const int64_t b0 = s * o.batch, n = std::min(o.batch, N - b0);
       auto idx = torch::from_blob(order.data() + b0, {n}, torch::kLong).clone();
-      auto logits = net->forward(data.features.index_select(0, idx), data.concepts);  // [n,K,T]
+      const int64_t steps = batch_steps(data, order.data() + b0, n);
+      auto logits = batch_logits(net, data, idx, steps);  // [n,K,steps]
       auto log_p = torch::log_softmax(logits, -1);
       auto t_hat = soft_index(log_p.exp());
-      auto comp = loss_compat(data.fc.index_select(0, idx), t_hat);
+      auto comp = loss_compat(fc.index_select(0, idx).narrow(2, 0, steps), t_hat);
       auto total = comp;
       torch::Tensor info, ent, ord;
       if (o.lambda_info > 0) {
-        info = loss_infoboost(data.states.index_select(0, idx), t_hat, o.dt, o.dt2);
+        info = loss_infoboost(data.states.index_select(0, idx).narrow(1, 0, steps), t_hat, o.dt, o.dt2,
+                              o.info_estimator);
         total = total + o.lambda_info * info;
       }
       if (log.ent_on && o.lambda_ent > 0) {
@@ -174,12 +230,18 @@ bool is_ksl_method(const std::string& method) {
   return false;
 }
 
+void validate(const KslGroundOptions& go) {
+  validate(go.train);
+  if (go.own_length && go.train.head != KslHead::Conv)
+    fail("--length", "own (no length normalisation) needs --head conv: the mlp head outputs a fixed T");
+}
+
 Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGroundOptions& go) {
   if (!is_ksl_method(method)) fail("--method", "'" + method + "' is not a KSL-Net method");
+  validate(go);
   KslTrainOptions o = go.train;
   if (method == "ksl-vlm-only") o.lambda_info = 0;
-  validate(o);
-  const TrajectoryFeatures data = grounding_features(in, go.logit_scale, go.length);
+  const TrajectoryFeatures data = grounding_features(in, go.logit_scale, go.length, go.own_length);
   const double tau = go.logit_scale < 0 ? in.scores->logit_scale : go.logit_scale;
   nlohmann::json params = {
       {"seed", o.seed},           {"epochs", o.epochs},
@@ -194,8 +256,15 @@ Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGr
       {"width", o.width},         {"conv_layers", o.conv_layers},
       {"kernel", o.kernel},       {"mlp_width", o.mlp_width},
       {"dropout", o.dropout},     {"logit_scale", tau},
-      {"length", length_strategy_name(go.length)},
+      {"length", go.own_length ? std::string("own") : length_strategy_name(go.length)},
       {"normalised_length", data.T},
+      {"variant",
+       {{"head", ksl_head_name(o.head)},
+        {"fc_smooth", o.fc_smooth},
+        {"fc_smooth_until", o.fc_smooth_until},
+        {"info_estimator", info_estimator_name(o.info_estimator)},
+        {"paper_exact", o.head == KslHead::Mlp && o.fc_smooth == 0 && o.info_estimator == InfoEstimator::Marginal &&
+                            !go.own_length && go.length == LengthStrategy::Interpolate}}},
       {"concept_embedding", data.one_hot_concepts ? "one-hot" : "mean text embedding"},
       {"image_embeddings", in.scores->has_embeddings()},
       {"inference", "round(soft index)"},

@@ -12,6 +12,7 @@
 #include "ground/baselines.h"
 #include "ground/keys_file.h"
 #include "ground/ksl_net.h"
+#include "ground/loss_infoboost.h"
 #include "ground/trajectory_features.h"
 
 namespace ig::ground {
@@ -35,7 +36,22 @@ struct KslTrainOptions {
   // Network widths (the rest of KslNetOptions comes from the data).
   int64_t width = 64, conv_layers = 3, kernel = 5, mlp_width = 128;
   double dropout = 0.3;
+  // Variants beyond the paper (docs/ksl-net.md, "Variants"); the paper's
+  // form is head Mlp, fc_smooth 0, estimator Marginal (paper_variant()).
+  KslHead head = KslHead::Mlp;
+  // Annealed f^c smoothing (fc_smoothing.h): σ_0 as a share of the mean
+  // trajectory length T̄ (at the length the network sees), narrowed to 0
+  // over the first `fc_smooth_until` share of the epochs. 0: off (the
+  // paper). Default on: StackCube low, 200 demos, the paper's form 14.75
+  // frames (three stuck concepts), with σ_0 = 0.25 T̄ 1.73 (docs/ksl-net.md).
+  double fc_smooth = 0.25;
+  double fc_smooth_until = 0.5;
+  InfoEstimator info_estimator = InfoEstimator::Marginal;
 };
+
+// The options with every variant switched to the paper's exact form (keeps
+// the rest, e.g. epochs and seed).
+KslTrainOptions paper_variant(KslTrainOptions o);
 
 // Mean loss terms over one epoch's steps (weighted terms before λ).
 struct EpochLog {
@@ -85,7 +101,11 @@ struct KslGroundOptions {
   KslTrainOptions train;
   double logit_scale = -1;  // τ for f^c; < 0: the scores file's own
   LengthStrategy length = LengthStrategy::Interpolate;
+  bool own_length = false;  // no length normalisation (needs the conv head)
 };
+
+// validate(train) and the combination: --length own needs the conv head.
+void validate(const KslGroundOptions& o);
 
 // Builds the inputs, trains, and returns keys.json's content: the keys at
 // each trajectory's own length, every parameter, and training figures.

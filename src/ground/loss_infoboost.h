@@ -12,15 +12,34 @@
 // Minimising it makes the states just before each key state agree across
 // demonstrations (low conditional entropy) while states further back stay
 // diverse: the key state is where the information boost is maximal.
+//
+// Estimators of the entropies (InfoEstimator):
+//   Marginal    the paper's Eq. 7 above: Var_i s(t̂ − Δt), a marginal
+//               variance, dominated by absolute positions (cube, goal).
+//   Difference  a conditional form of Eq. 5, H(s_{t−Δt} | s_t) under a
+//               Gaussian random-walk model: Var_i [s(t̂ − Δt) − s(t̂)], the
+//               spread of the path that led to the key state rather than of
+//               where it happened.
 #include <torch/torch.h>
+
+#include <string>
 
 namespace ig::ground {
 
+enum class InfoEstimator { Marginal, Difference };
+
+// "marginal" | "difference"; anything else -> ig::Error naming --info-estimator.
+InfoEstimator parse_info_estimator(const std::string& name);
+std::string info_estimator_name(InfoEstimator e);
+
 // states [B, T, S], t_hat [B, K] -> scalar. dt < dt2, both in frames at the
 // normalised length.
-torch::Tensor loss_infoboost(const torch::Tensor& states, const torch::Tensor& t_hat, double dt, double dt2);
+torch::Tensor loss_infoboost(const torch::Tensor& states, const torch::Tensor& t_hat, double dt, double dt2,
+                             InfoEstimator estimator = InfoEstimator::Marginal);
 
 // Σ_k mean_d Var_i(states at t) for given times t [B, K] (the building block).
 torch::Tensor batch_state_variance(const torch::Tensor& states, const torch::Tensor& t);
+// Σ_k mean_d Var_i(states at t − states at t_ref) (the Difference estimator's block).
+torch::Tensor batch_step_variance(const torch::Tensor& states, const torch::Tensor& t, const torch::Tensor& t_ref);
 
 }  // namespace ig::ground

@@ -29,16 +29,22 @@ void column_stats(const std::vector<Array<float>>& xs, int64_t D, std::vector<do
   }
 }
 
-// Standardise then resample every trajectory: [N, T, D].
-torch::Tensor standardised_resampled(const std::vector<Array<float>>& xs, int64_t D, int64_t T, LengthStrategy m) {
+// Standardise then resample every trajectory: [N, T, D]. With `own_length`
+// each keeps its own rows, zero past its end.
+torch::Tensor standardised_resampled(const std::vector<Array<float>>& xs, int64_t D, int64_t T, LengthStrategy m,
+                                     bool own_length) {
   std::vector<double> mean, sd;
   column_stats(xs, D, mean, sd);
-  auto out = torch::empty({static_cast<int64_t>(xs.size()), T, D});
+  auto out = torch::zeros({static_cast<int64_t>(xs.size()), T, D});
   float* o = out.data_ptr<float>();
   for (size_t i = 0; i < xs.size(); ++i) {
     Array<float> z = xs[i];
     for (int64_t r = 0; r < z.dim(0); ++r)
       for (int64_t d = 0; d < D; ++d) z.at(r, d) = static_cast<float>((z.at(r, d) - mean[d]) / sd[d]);
+    if (own_length) {
+      std::copy(z.data.begin(), z.data.end(), o + i * T * D);
+      continue;
+    }
     auto rs = normalize_length(z, T, m);
     std::copy(rs.data.begin(), rs.data.end(), o + i * T * D);
   }
@@ -52,8 +58,14 @@ void check_finite(const Array<float>& a, const std::string& where, const std::st
 
 }  // namespace
 
+int64_t own_row(const TrajectoryFeatures& data, int64_t i, double t) {
+  const int64_t L = data.lengths[i];
+  if (data.own_length) return std::clamp<int64_t>(std::llround(t), 0, L - 1);
+  return to_own_row(std::clamp(t, 0.0, static_cast<double>(data.T - 1)), data.T, L, data.mode);
+}
+
 TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, LengthStrategy mode,
-                                             const std::string& where) {
+                                             const std::string& where, bool own_length) {
   const int64_t N = static_cast<int64_t>(raw.obs.size());
   if (N == 0) fail(where, "obs", "no trajectories");
   if (static_cast<int64_t>(raw.fc.size()) != N)
@@ -71,6 +83,7 @@ TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, Leng
 
   TrajectoryFeatures tf;
   tf.mode = mode;
+  tf.own_length = own_length;
   for (int64_t i = 0; i < N; ++i) {
     const std::string tr = "trajectory " + std::to_string(i);
     const auto& o = raw.obs[i];
@@ -92,15 +105,17 @@ TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, Leng
     }
     tf.lengths.push_back(L);
   }
-  const int64_t T = target_length(mode, tf.lengths);
+  const int64_t T = own_length ? *std::max_element(tf.lengths.begin(), tf.lengths.end())
+                               : target_length(mode, tf.lengths);
   tf.T = T;
 
-  tf.states = standardised_resampled(raw.obs, S, T, mode);
-  tf.features = with_images
-                    ? torch::cat({tf.states, standardised_resampled(raw.image_embeddings, E, T, mode)}, 2)
-                    : tf.states;
+  tf.states = standardised_resampled(raw.obs, S, T, mode, own_length);
+  tf.features = with_images ? torch::cat({tf.states, standardised_resampled(raw.image_embeddings, E, T, mode,
+                                                                            own_length)},
+                                         2)
+                            : tf.states;
 
-  tf.fc = torch::empty({N, K, T});
+  tf.fc = torch::zeros({N, K, T});
   float* f = tf.fc.data_ptr<float>();
   for (int64_t i = 0; i < N; ++i) {
     const int64_t L = tf.lengths[i];
@@ -108,12 +123,13 @@ TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, Leng
     Array<float> tr({L, K});
     for (int64_t k = 0; k < K; ++k)
       for (int64_t t = 0; t < L; ++t) tr.at(t, k) = raw.fc[i].at(k, t);
-    const auto rs = normalize_length(tr, T, mode).data;
+    const int64_t Ti = own_length ? L : T;  // rows this trajectory fills
+    const auto rs = own_length ? tr.data : normalize_length(tr, T, mode).data;
     for (int64_t k = 0; k < K; ++k) {
       double sum = 0;
-      for (int64_t t = 0; t < T; ++t) sum += rs[t * K + k];
-      const double scale = sum > 0 ? static_cast<double>(T) / sum : 1.0;
-      for (int64_t t = 0; t < T; ++t) f[(i * K + k) * T + t] = static_cast<float>(rs[t * K + k] * scale);
+      for (int64_t t = 0; t < Ti; ++t) sum += rs[t * K + k];
+      const double scale = sum > 0 ? static_cast<double>(Ti) / sum : 1.0;
+      for (int64_t t = 0; t < Ti; ++t) f[(i * K + k) * T + t] = static_cast<float>(rs[t * K + k] * scale);
     }
   }
 

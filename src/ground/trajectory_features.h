@@ -7,7 +7,9 @@
 //
 // Length normalisation (A.4) is data/length_normalize.h's: interpolate to
 // the shortest length (default), truncate to the shortest, or reflect-pad
-// to the longest.
+// to the longest. Or none (`own_length`): every trajectory keeps its own
+// frames, zero-padded to the longest (T = max L_i), for KSL-Net's conv head;
+// indices are then already at each trajectory's own length.
 #include <torch/torch.h>
 
 #include <cstdint>
@@ -35,6 +37,7 @@ struct TrajectoryFeatures {
   std::vector<int64_t> lengths;  // L_i
   int64_t T = 0;
   LengthStrategy mode = LengthStrategy::Interpolate;
+  bool own_length = false;  // no resampling: row t of trajectory i is its frame t, zero past L_i
   bool one_hot_concepts = false;
   int64_t N() const { return static_cast<int64_t>(lengths.size()); }
   int64_t K() const { return concepts.size(0); }
@@ -43,6 +46,10 @@ struct TrajectoryFeatures {
 // Validates shapes and finiteness (ig::Error naming `where` and the
 // trajectory) and builds the tensors.
 TrajectoryFeatures build_trajectory_features(const RawGroundingInputs& raw, LengthStrategy mode,
-                                             const std::string& where = "inputs");
+                                             const std::string& where = "inputs", bool own_length = false);
+
+// A normalised index of trajectory i mapped to its own rows (the identity,
+// rounded and clamped, when data.own_length).
+int64_t own_row(const TrajectoryFeatures& data, int64_t i, double t);
 
 }  // namespace ig::ground

@@ -86,3 +86,34 @@ TEST(KslNet, FirstLayerEqualsConcatenatedConvolution) {
       EXPECT_TRUE(torch::allclose(logits[b][c], ref, 1e-5, 1e-5)) << "b=" << b << " k=" << c;
     }
 }
+
+// The conv head: per-step logits, so any length; a trajectory's logits do
+// not depend on how far its batch is padded, and steps past its end get
+// p = 0.
+TEST(KslNet, ConvHeadIsIndependentOfPadding) {
+  torch::manual_seed(2);
+  auto o = small();
+  o.head = KslHead::Conv;
+  KslNet net(o);
+  net->eval();
+  torch::NoGradGuard ng;
+  auto e = torch::randn({2, 3});
+  auto a = torch::randn({1, 6, 4});  // a 6-step trajectory
+  auto b = torch::randn({1, 11, 4});
+  auto alone = net->forward(a, e, torch::tensor({6}, torch::kLong));  // [1, 2, 6]
+  // The same trajectory in a batch padded to 11 steps (zeros past its end).
+  auto padded = torch::cat({torch::cat({a, torch::zeros({1, 5, 4})}, 1), b}, 0);
+  auto both = net->forward(padded, e, torch::tensor({6, 11}, torch::kLong));  // [2, 2, 11]
+  EXPECT_TRUE(torch::allclose(both[0].narrow(1, 0, 6), alone[0], 1e-5, 1e-5));
+  auto p = torch::softmax(both, -1);
+  EXPECT_LT(p[0].narrow(1, 6, 5).max().item<float>(), 1e-12);
+  EXPECT_TRUE(torch::allclose(p.sum(-1), torch::ones({2, 2}), 1e-5, 1e-6));
+  // Without lengths every step counts, and the lengths form with all T agrees.
+  EXPECT_TRUE(torch::allclose(net->forward(b, e), net->forward(b, e, torch::tensor({11}, torch::kLong)), 1e-5, 1e-5));
+  // The mlp head refuses lengths; parse and names.
+  KslNet mlp(small());
+  EXPECT_THROW(mlp->forward(torch::randn({1, 9, 4}), e, torch::tensor({9}, torch::kLong)), std::exception);
+  EXPECT_EQ(parse_ksl_head("conv"), KslHead::Conv);
+  EXPECT_EQ(ksl_head_name(KslHead::Mlp), "mlp");
+  EXPECT_THROW(parse_ksl_head("attention"), std::exception);
+}

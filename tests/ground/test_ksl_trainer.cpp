@@ -3,6 +3,7 @@
 // deterministic for a seed; bad options are rejected.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -54,6 +55,61 @@ TEST(KslTrainer, RecoversPlantedKeysBetterThanVlmArgmax) {
     for (double p : row) EXPECT_TRUE(p > 0 && p <= 1.0 + 1e-9);
   EXPECT_LT(mae_full, 0.6 * mae_argmax);
   EXPECT_LT(mae_full, 3.0);
+}
+
+// The conv head at each trajectory's own length (no resampling): keys are
+// own frames directly.
+TEST(KslTrainer, OwnLengthConvHeadRecoversPlantedKeys) {
+  ig::Progress::set_quiet(true);
+  ig::set_num_threads(1);
+  auto prob = planted::make(40, 3, 7);
+  auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate, "inputs", /*own_length=*/true);
+  EXPECT_EQ(data.T, *std::max_element(data.lengths.begin(), data.lengths.end()));
+  auto o = quick_options();
+  o.head = KslHead::Conv;
+  auto r = train_ksl(data, o);
+  const double mae_argmax = planted::mae(planted::argmax_fc(prob.raw), prob.truth);
+  const double mae_conv = planted::mae(r.index, prob.truth);
+  std::printf("planted MAE (frames): vlm argmax %.2f, infoground conv head own length %.2f (%.1f s)\n", mae_argmax,
+              mae_conv, r.train_seconds);
+  EXPECT_LT(mae_conv, 0.6 * mae_argmax);
+  EXPECT_LT(mae_conv, 3.0);
+  for (int64_t i = 0; i < data.N(); ++i)
+    for (int64_t k = 0; k < data.K(); ++k) {
+      EXPECT_EQ(r.index[i][k], std::clamp<int64_t>(std::llround(r.soft_index[i][k]), 0, data.lengths[i] - 1));
+      EXPECT_LT(r.soft_index[i][k], static_cast<double>(data.lengths[i]));  // no mass in the padding
+    }
+  // The mlp head cannot run without length normalisation.
+  o.head = KslHead::Mlp;
+  EXPECT_THROW(train_ksl(data, o), ig::Error);
+}
+
+// A sharp f^c (a peak of sd 0.7 frames at the true key, nothing elsewhere)
+// is flat where t̂ starts. The annealed smoothing must still find the keys
+// and be no worse than training without it. (On this small set training
+// without it is not stuck either: measured 1.71 frames against 1.36, so the
+// test does not claim a rescue; the stuck cases are on the simulated demos,
+// docs/ksl-net.md.)
+TEST(KslTrainer, AnnealedSmoothingUnsticksSharpFc) {
+  ig::Progress::set_quiet(true);
+  ig::set_num_threads(1);
+  auto prob = planted::make(30, 3, 5, /*lookalike_share=*/0.0);
+  for (size_t i = 0; i < prob.raw.fc.size(); ++i) {
+    auto& fc = prob.raw.fc[i];
+    for (int64_t k = 0; k < fc.dim(0); ++k)
+      for (int64_t t = 0; t < fc.dim(1); ++t)
+        fc.at(k, t) = static_cast<float>(std::exp(-0.5 * std::pow((t - prob.truth[i][k]) / 0.7, 2)) + 1e-6);
+  }
+  auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
+  auto o = quick_options();
+  o.lambda_info = 0;
+  o.fc_smooth = 0;
+  const double mae_plain = planted::mae(train_ksl(data, o).index, prob.truth);
+  o.fc_smooth = 0.25;
+  const double mae_smooth = planted::mae(train_ksl(data, o).index, prob.truth);
+  std::printf("sharp f^c, MAE (frames): no smoothing %.2f, annealed smoothing %.2f\n", mae_plain, mae_smooth);
+  EXPECT_LT(mae_smooth, 2.0);
+  EXPECT_LT(mae_smooth, mae_plain + 0.2);
 }
 
 TEST(KslTrainer, DeterministicForASeed) {
@@ -126,4 +182,16 @@ TEST(KslTrainer, RejectsBadOptions) {
   o = {};
   o.kernel = 4;
   expect_error(o, "--kernel");
+  o = {};
+  o.fc_smooth = -1;
+  expect_error(o, "--fc-smooth");
+  KslGroundOptions go;
+  go.own_length = true;
+  go.train.head = KslHead::Mlp;
+  try {
+    validate(go);
+    ADD_FAILURE() << "no error for --length own with the mlp head";
+  } catch (const ig::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--length"), std::string::npos) << e.what();
+  }
 }

@@ -5,6 +5,7 @@
 
 #include <functional>
 
+#include "ground/fc_smoothing.h"
 #include "ground/loss_compat.h"
 #include "ground/loss_entropy.h"
 #include "ground/loss_infoboost.h"
@@ -59,6 +60,20 @@ TEST_F(LossGradients, Infoboost) {
   auto s = torch::randn({3, 7, 4}, torch::kDouble);
   // Times at t̂ - dt must stay inside [0, T-1] for a non-zero gradient.
   EXPECT_LT(check_gradient([&](auto&, auto& t) { return loss_infoboost(s, t, 0.5, 1.5); }, logits), 1e-5);
+}
+
+TEST_F(LossGradients, InfoboostDifference) {
+  auto s = torch::randn({3, 7, 4}, torch::kDouble);
+  EXPECT_LT(check_gradient([&](auto&, auto& t) { return loss_infoboost(s, t, 0.5, 1.5, InfoEstimator::Difference); },
+                           logits),
+            1e-5);
+}
+
+TEST_F(LossGradients, CompatOnSmoothedFc) {
+  // The annealed smoothing changes what comp reads, not how its gradient flows.
+  auto fc = torch::rand({3, 2, 7}, torch::kDouble) * 3;
+  auto sm = smooth_over_time(fc, torch::ones({3, 7}, torch::kDouble), 1.5);
+  EXPECT_LT(check_gradient([&](auto&, auto& t) { return loss_compat(sm, t); }, logits), 1e-5);
 }
 
 TEST_F(LossGradients, Entropy) {

@@ -69,3 +69,23 @@ TEST(LossInfoboost, SumsOverConcepts) {
   auto t_hat = torch::tensor({3.f, 1.f, 3.f, 1.f}).view({2, 2});
   EXPECT_NEAR(loss_infoboost(s, t_hat, 1.0, 2.0).item<float>(), 1.f - 0.25f, 1e-6);
 }
+
+TEST(LossInfoboost, DifferenceEstimatorIsTheSpreadOfTheStepToTheKey) {
+  // One dim. traj 0 = 0,1,2; traj 1 = 0,2,4; keys at 2, Δt 1, Δt' 2.
+  // s(1) - s(2): {-1, -2}, var 0.25; s(0) - s(2): {-2, -4}, var 1.
+  auto s = torch::tensor({0.f, 1.f, 2.f, 0.f, 2.f, 4.f}).view({2, 3, 1});
+  auto t_hat = torch::tensor({2.f, 2.f}).view({2, 1});
+  EXPECT_NEAR(loss_infoboost(s, t_hat, 1.0, 2.0, InfoEstimator::Difference).item<float>(), 0.25f - 1.f, 1e-6);
+  // The marginal form on the same data: s(1) {1, 2} var 0.25; s(0) {0, 0} var 0.
+  EXPECT_NEAR(loss_infoboost(s, t_hat, 1.0, 2.0, InfoEstimator::Marginal).item<float>(), 0.25f, 1e-6);
+  // Interpolated: keys at 1.5 -> s(0.5) - s(1.5) = {-1, -2}: 0.25; s(0) - s(1.5)
+  // clamped at 0: {-1.5, -3}: 0.5625.
+  auto t2 = torch::tensor({1.5f, 1.5f}).view({2, 1});
+  EXPECT_NEAR(loss_infoboost(s, t2, 1.0, 2.0, InfoEstimator::Difference).item<float>(), 0.25f - 0.5625f, 1e-6);
+}
+
+TEST(LossInfoboost, EstimatorNames) {
+  EXPECT_EQ(parse_info_estimator("difference"), InfoEstimator::Difference);
+  EXPECT_EQ(info_estimator_name(parse_info_estimator("marginal")), "marginal");
+  EXPECT_THROW(parse_info_estimator("ridge"), std::exception);
+}
