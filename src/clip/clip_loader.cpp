@@ -9,6 +9,7 @@
 #include "clip/torchscript_archive.h"
 #include "core/error.h"
 #include "core/json_file.h"
+#include "core/paths.h"
 
 namespace ig::clip {
 
@@ -25,8 +26,12 @@ std::string find_openai_vocab(const std::string& weights_path, const std::string
     if (!fs::is_regular_file(env)) fail(env, "INFOGROUND_CLIP_VOCAB", "BPE vocabulary not found");
     return env;
   }
+  // OpenAI's package ships the vocabulary beside its code; so do we.
+  const std::string bundled = data_path("models/clip/bpe_simple_vocab_16e6.txt.gz");
+  if (fs::is_regular_file(bundled)) return bundled;
   fail(weights_path, "vocabulary",
-       "no bpe_simple_vocab_16e6.txt.gz next to the weights; pass --vocab or set INFOGROUND_CLIP_VOCAB");
+       "no bpe_simple_vocab_16e6.txt.gz next to the weights nor bundled at " + bundled +
+           "; pass --vocab or set INFOGROUND_CLIP_VOCAB");
 }
 
 StateDict read_clip_state_dict(const std::string& path, std::map<std::string, std::string>& overrides,

@@ -24,7 +24,9 @@ struct LoadedClip {
 // Where the OpenAI vocabulary is looked for when the checkpoint has none
 // (safetensors, TorchScript): `vocab` if given, else
 // bpe_simple_vocab_16e6.txt.gz next to the weights, else
-// $INFOGROUND_CLIP_VOCAB. Not found: ig::Error saying so.
+// $INFOGROUND_CLIP_VOCAB, else the copy bundled in models/clip/ (the same
+// file OpenAI's package ships; core/paths.h finds it). Not found: ig::Error
+// saying so.
 std::string find_openai_vocab(const std::string& weights_path, const std::string& vocab = "");
 
 // Just the state dict (OpenAI names, native dtypes) and the overrides the

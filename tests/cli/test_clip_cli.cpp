@@ -11,26 +11,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "program_run.h"
 #include "vlm/scores_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
+using CliRun = ig::test::ProgramRunSplit;
 
 CliRun run(const std::string& args, const fs::path& dir) {
-  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-  const std::string cmd = std::string(IG_PROGRAM) + " --quiet " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  return {WEXITSTATUS(status), slurp(out), slurp(err)};
+  return ig::test::run_program_split("--quiet " + args, (dir / "run").string());
 }
 
 fs::path scratch(const std::string& name) {
@@ -71,6 +62,37 @@ TEST(ClipCli, EncodeJsonMatchesOpenAI) {
   }
   const double l = m["logits_per_image_preprocessed"][0][0].get<double>();
   EXPECT_LE(std::abs(j["logits_per_image"][0][0].get<double>() - l), 1e-5 + 1e-4 * std::abs(l));
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// OpenAI's weights come without the tokenizer's vocabulary (their package
+// ships it beside the code); ours ships it too, so no flag is needed.
+TEST(ClipCli, WeightsWithoutVocabularyUseTheBundledOne) {
+  const fs::path dir = scratch("bundled_vocab");
+  fs::copy_file(fixture("tiny_vit.safetensors"), dir / "w.safetensors");
+  ASSERT_EQ(slurp(fs::path(IG_SOURCE_DIR) / "models/clip/bpe_simple_vocab_16e6.txt.gz"),
+            slurp(fixture("bpe_simple_vocab_16e6.txt.gz")));
+  unsetenv("INFOGROUND_CLIP_VOCAB");
+  const auto& t0 = expected()["texts"][0];
+  const std::string args = "clip encode --weights " + (dir / "w.safetensors").string() + " --text \"" +
+                           t0["text"].get<std::string>() + "\" --json";
+  CliRun r = run(args, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<int64_t> want;
+  for (const auto& id : t0["token_ids"])
+    if (id.get<int64_t>() != 0) want.push_back(id.get<int64_t>());
+  EXPECT_EQ(nlohmann::json::parse(r.out)["texts"][0]["ids"].get<std::vector<int64_t>>(), want);
+  // Bundled data moved elsewhere (INFOGROUND_DATA): one line saying where it looked.
+  setenv("INFOGROUND_DATA", dir.c_str(), 1);
+  r = run(args, dir);
+  unsetenv("INFOGROUND_DATA");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("bundled at " + dir.string() + "/models/clip/"), std::string::npos) << r.err;
 }
 
 TEST(ClipCli, EncodeErrorsAreOneLine) {
