@@ -3,6 +3,7 @@
 // and returns its exit code and its stdout and stderr together.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -52,7 +53,12 @@ inline ProgramRunSplit run_program_split(const std::string& args, const std::str
     std::remove(p.c_str());
     return s;
   };
-  return {WEXITSTATUS(status), slurp(out), slurp(err)};
+  // Killed by a signal: 128 + its number, as a shell reports it.
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return {code, slurp(out), slurp(err)};
 }
+
+// Lines in a program's output (a one-line error has exactly one).
+inline int line_count(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 }  // namespace ig::test

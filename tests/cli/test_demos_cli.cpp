@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "data/demo_file.h"
+#include "program_run.h"
 
 namespace fs = std::filesystem;
 
@@ -18,10 +19,8 @@ namespace {
 const std::string kShared = IG_SHARED_DIR;
 const std::string kReal = kShared + "/fixtures/real-demos/maniskill2_pickcube_v3_sim2real/trajectory.h5";
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
+using CliRun = ig::test::ProgramRunSplit;
+using ig::test::line_count;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -40,12 +39,7 @@ struct Workspace {
   ~Workspace() { fs::remove_all(dir); }
   std::string operator/(const std::string& f) const { return (dir / f).string(); }
   CliRun run(const std::string& args) const {
-    const std::string out = (dir / ".stdout").string(), err = (dir / ".stderr").string();
-    const std::string cmd = std::string(IG_PROGRAM) + " --quiet " + args + " >" + out + " 2>" + err;
-    const int status = std::system(cmd.c_str());
-    CliRun r{WEXITSTATUS(status), slurp(out), slurp(err)};
-    fs::remove(out), fs::remove(err);
-    return r;
+    return ig::test::run_program_split("--quiet " + args, (dir / ".run").string());
   }
   // Files (recursively) under dir, hidden ones included.
   int64_t files_under(const std::string& sub) const {
@@ -56,15 +50,9 @@ struct Workspace {
   }
 };
 
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
-
 void expect_one_line_error(const CliRun& r, const std::string& part) {
   EXPECT_NE(r.code, 0) << r.out << r.err;
-  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
 }
 
@@ -93,7 +81,7 @@ TEST(DemosCli, GenerateInfoReplay) {
 
   CliRun r = ws.run("demos replay " + h5);
   ASSERT_EQ(r.code, 0) << r.err << r.out;
-  EXPECT_EQ(lines(r.out), 4) << r.out;  // 3 episodes + overall
+  EXPECT_EQ(line_count(r.out), 4) << r.out;  // 3 episodes + overall
   EXPECT_NE(r.out.find("overall: max |obs - stored|"), std::string::npos) << r.out;
 
   const std::string rendered = ws / "d/rendered.h5";

@@ -12,28 +12,14 @@
 
 #include "../vlm/toy_demos.h"
 #include "ground/keys_file.h"
+#include "program_run.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+using CliRun = ig::test::ProgramRunSplit;
+using ig::test::line_count;
 
 class GroundCli : public ::testing::Test {
  protected:
@@ -53,12 +39,7 @@ class GroundCli : public ::testing::Test {
   static std::string p(const std::string& f) { return (dir / f).string(); }
   static std::string concepts() { return std::string(IG_SOURCE_DIR) + "/concepts/PickCube.json"; }
   static CliRun run(const std::string& args) {
-    const std::string out = p(".stdout"), err = p(".stderr");
-    const std::string cmd = std::string(IG_PROGRAM) + " --quiet --threads 1 " + args + " >" + out + " 2>" + err;
-    const int status = std::system(cmd.c_str());
-    CliRun r{WEXITSTATUS(status), slurp(out), slurp(err)};
-    fs::remove(out), fs::remove(err);
-    return r;
+    return ig::test::run_program_split("--quiet --threads 1 " + args, p(".run"));
   }
   static std::string ground(const std::string& extra) {
     return "ground --demos " + p("demos.h5") + " --concepts " + concepts() + " --scores " + p("scores.h5") + " " +
@@ -69,7 +50,7 @@ class GroundCli : public ::testing::Test {
     fs::remove(p("bad.json"));
     const CliRun r = run(args + " --out " + p("bad.json"));
     EXPECT_EQ(r.code, 1) << args;
-    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(line_count(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(p("bad.json"))) << args;
   }

@@ -18,15 +18,14 @@
 
 #include "../vlm/toy_demos.h"
 #include "core/json_file.h"
+#include "program_run.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
+using CliRun = ig::test::ProgramRunSplit;
+using ig::test::line_count;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -34,8 +33,6 @@ std::string slurp(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 const std::string kConcepts = std::string(IG_SOURCE_DIR) + "/concepts/PickCube.json";
 const std::string kDemoName = "trajectory.state.pd_joint_delta_pos";
@@ -51,11 +48,7 @@ struct Workspace {
   std::string operator/(const std::string& f) const { return (dir / f).string(); }
   std::string command(const std::string& args) const { return std::string(IG_PROGRAM) + " --quiet --threads 1 " + args; }
   CliRun run(const std::string& args) const {
-    const std::string out = (dir / ".stdout").string(), err = (dir / ".stderr").string();
-    const int status = std::system((command(args) + " >" + out + " 2>" + err).c_str());
-    CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out), slurp(err)};
-    fs::remove(out), fs::remove(err);
-    return r;
+    return ig::test::run_program_split("--quiet --threads 1 " + args, (dir / ".run").string());
   }
   // Starts the program in the background; returns its pid.
   pid_t start(const std::string& args, const std::string& err_file) const {
@@ -92,7 +85,7 @@ bool wait_for(const std::function<bool()>& pred) {
 
 void expect_one_line_error(const CliRun& r, const std::string& part) {
   EXPECT_EQ(r.code, 1) << r.out << r.err;
-  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
 }
 
