@@ -11,9 +11,12 @@
 #include "clip/safetensors_file.h"
 #include "core/error.h"
 #include "fixtures.h"
+#include "../support/error_of.h"
 
 namespace ig::clip {
 namespace {
+
+using ig::test::error_of;
 
 namespace fs = std::filesystem;
 using testing::check_close;
@@ -26,15 +29,6 @@ fs::path scratch(const std::string& name) {
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ig::Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // transformers' convert_clip_original_pytorch_to_hf.py, written out

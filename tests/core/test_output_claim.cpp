@@ -12,23 +12,16 @@
 
 #include "core/error.h"
 #include "core/output_claim.h"
+#include "../support/error_of.h"
 
 namespace fs = std::filesystem;
+using ig::test::error_of;
 
 static fs::path scratch(const std::string& name) {
   fs::path d = fs::temp_directory_path() / ("ig_claim_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-static std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ig::Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(OutputClaim, SameFileSeesThroughSpellingsAndLinks) {

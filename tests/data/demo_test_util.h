@@ -1,33 +1,15 @@
 #pragma once
-// Helpers shared by the data tests: a fresh temporary directory and
-// synthetic episodes with distinct, checkable values.
+// Helpers shared by the data tests: synthetic episodes with distinct, checkable values.
 #include <unistd.h>
 
 #include <filesystem>
 #include <random>
 #include <string>
 
+#include "../support/temp_dir.h"
 #include "data/episode.h"
 
 namespace ig::test {
-
-// A directory under the build tree, emptied on construction and removed on
-// destruction.
-struct TempDir {
-  std::filesystem::path path;
-  explicit TempDir(const std::string& name) {
-    path = std::filesystem::path(IG_BINARY_DIR) / "test_tmp" / (name + "_" + std::to_string(getpid()));
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::string operator/(const std::string& f) const { return (path / f).string(); }
-  int64_t count_files() const {
-    int64_t n = 0;
-    for (auto& e : std::filesystem::directory_iterator(path)) n += e.is_regular_file();
-    return n;
-  }
-};
 
 // Episode `id` with T actions, values drawn from a seeded generator so
 // every field differs between episodes.

@@ -13,12 +13,16 @@
 #include "data/h5_io.h"
 #include "data/h5_lock.h"
 #include "demo_test_util.h"
+#include "../support/error_of.h"
 
 namespace fs = std::filesystem;
 using ig::test::synthetic_episode;
 using ig::test::TempDir;
 
 namespace {
+
+using ig::test::error_of;
+using ig::test::has;
 
 const std::string kReal = std::string(IG_SHARED_DIR) + "/fixtures/real-demos/maniskill2_pickcube_v3_sim2real/trajectory.h5";
 const std::string kEdge = std::string(IG_SHARED_DIR) + "/fixtures/real-demos/edge_cases/";
@@ -30,19 +34,6 @@ void write_file(const std::string& path, std::vector<ig::Episode> eps) {
   for (auto& e : eps) w.append(e);
   w.commit();
 }
-
-// The error message of `f()`, or "" if it did not throw ig::Error.
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const ig::Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 void expect_same(const ig::Episode& a, const ig::Episode& b) {
   EXPECT_EQ(a.episode_id, b.episode_id);

@@ -15,28 +15,21 @@
 #include "data/h5_lock.h"
 #include "data/obs_layout.h"
 #include "demo_test_util.h"
+#include "../support/error_of.h"
 
 namespace fs = std::filesystem;
 using ig::test::TempDir;
 
 namespace {
 
+using ig::test::error_of;
+using ig::test::has;
+
 const std::string kMs3 = std::string(IG_SOURCE_DIR) + "/tests/fixtures/maniskill3/";
 const std::string kPick = kMs3 + "PickCube-v1_20241202_082132.h5";
 const std::string kStack = kMs3 + "StackCube-v1_20241130_220123.h5";
 const std::string kPeg = kMs3 + "PegInsertionSide-v1_20241130_220352.h5";
 const std::string kMobile = kMs3 + "ridgebackur10e_PickCube-v1_20241206_124916.h5";
-
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const ig::Error& e) {
-    return e.what();
-  }
-  return "";
-}
-bool has(const std::string& s, const std::string& sub) { return s.find(sub) != std::string::npos; }
 
 }  // namespace
 

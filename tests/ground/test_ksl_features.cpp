@@ -5,23 +5,17 @@
 
 #include "core/error.h"
 #include "ground/trajectory_features.h"
+#include "../support/error_of.h"
 
 using namespace ig::ground;
 
 namespace {
+
+using ig::test::error_of;
 ig::Array<float> rows(std::vector<float> v, int64_t D) {
   ig::Array<float> a({static_cast<int64_t>(v.size()) / D, D});
   a.data = std::move(v);
   return a;
-}
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const ig::Error& e) {
-    return e.what();
-  }
-  return "";
 }
 }  // namespace
 

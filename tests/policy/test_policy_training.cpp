@@ -17,22 +17,14 @@
 #include "policy/training_data.h"
 #include "policy/training_schedule.h"
 #include "policy_test_data.h"
+#include "../support/temp_dir.h"
 
 namespace fs = std::filesystem;
 using namespace ig::policy;
 
 namespace {
 
-struct Scratch {
-  fs::path path;
-  explicit Scratch(const std::string& name) {
-    path = fs::path(IG_BINARY_DIR) / "test_tmp" / (name + "_" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() { fs::remove_all(path); }
-  std::string operator/(const std::string& f) const { return (path / f).string(); }
-};
+using Scratch = ig::test::TempDir;
 
 // A small transformer (the reference architecture, narrower) so tests take seconds.
 PolicyConfig small(const std::string& arch) {

@@ -12,36 +12,22 @@
 #include "data/demo_file.h"
 #include "sim/demo_generation.h"
 #include "sim/expert.h"
+#include "../support/error_of.h"
+#include "../support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    path = fs::path(IG_BINARY_DIR) / "test_tmp" / ("gen_" + name + "_" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using ig::test::error_of;
+
+using ig::test::TempDir;
 
 std::string bytes(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const ig::Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace

@@ -15,21 +15,14 @@
 #include "data/demo_file.h"
 #include "data/obs_layout.h"
 #include "sim/recorded_state_scene.h"
+#include "../support/error_of.h"
 
 namespace {
 
-const std::string kMs3 = std::string(IG_SOURCE_DIR) + "/tests/fixtures/maniskill3/";
+using ig::test::error_of;
+using ig::test::has;
 
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const ig::Error& e) {
-    return e.what();
-  }
-  return "";
-}
-bool has(const std::string& s, const std::string& sub) { return s.find(sub) != std::string::npos; }
+const std::string kMs3 = std::string(IG_SOURCE_DIR) + "/tests/fixtures/maniskill3/";
 
 }  // namespace
 

@@ -14,19 +14,14 @@
 #include "core/progress.h"
 #include "data/demo_file.h"
 #include "sim/demo_generation.h"
+#include "../support/error_of.h"
 
 using namespace ig::sim;
 namespace fs = std::filesystem;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ig::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+
+using ig::test::error_of;
 }  // namespace
 
 TEST(Splits, EveryTaskHasSeenAndUnseenAndOnlyTurnFaucetZeroShot) {
