@@ -38,11 +38,18 @@ void run(TrainArgs a, const CLI::App& sub) {
   ig::policy::validate(probe);
   const auto data = ig::policy::load_training_data(a.demos, c.uses_keys() ? a.keys : "", a.opt.num_demos, a.opt.seed);
   const auto r = ig::policy::train_policy(data, a.opt);
-  std::printf("policy train: %lld steps (from %lld) in %.1f s, %.1f samples/s, action loss %.5f%s -> %s\n",
-              static_cast<long long>(r.steps), static_cast<long long>(r.start_step), r.seconds,
-              r.samples_per_second, r.last_action_loss,
-              r.last_key_loss >= 0 ? (", key-state loss " + std::to_string(r.last_key_loss)).c_str() : "",
-              a.out.c_str());
+  if (r.already_trained)
+    std::printf("policy train: already trained (%lld steps in %.1f s of training, %.1f samples/s, action loss "
+                "%.5f%s) -> %s\n",
+                static_cast<long long>(r.steps), r.seconds, r.samples_per_second, r.last_action_loss,
+                r.last_key_loss >= 0 ? (", key-state loss " + std::to_string(r.last_key_loss)).c_str() : "",
+                a.out.c_str());
+  else
+    std::printf("policy train: %lld steps (from %lld) in %.1f s, %.1f samples/s, action loss %.5f%s -> %s\n",
+                static_cast<long long>(r.steps), static_cast<long long>(r.start_step), r.seconds,
+                r.samples_per_second, r.last_action_loss,
+                r.last_key_loss >= 0 ? (", key-state loss " + std::to_string(r.last_key_loss)).c_str() : "",
+                a.out.c_str());
 }
 
 void setup(CLI::App& app) {

@@ -122,6 +122,19 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
               static_cast<long long>(c.max_timestep),
               r.start_step > 0 ? (", resuming at step " + std::to_string(r.start_step)).c_str() : "");
   std::fflush(stdout);
+  if (r.start_step >= c.steps) {
+    // The same command again on a finished run: report what it recorded.
+    r.already_trained = true;
+    r.steps = c.steps;
+    r.seconds = seconds_before;
+    r.samples_per_second = static_cast<double>(c.steps * c.batch) / std::max(1e-9, seconds_before);
+    if (!history.empty()) {
+      r.last_action_loss = history.back().value("loss_action", 0.0);
+      const auto& key = history.back()["loss_key"];
+      r.last_key_loss = key.is_number() ? key.get<double>() : -1;
+    }
+    return r;
+  }
 
   net.module().train();
   std::deque<double> recent_action, recent_key;  // the last 100 steps, for display and the log

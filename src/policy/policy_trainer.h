@@ -38,6 +38,7 @@ struct PolicyTrainResult {
   double seconds = 0, samples_per_second = 0;
   double last_action_loss = 0, last_key_loss = -1;
   int64_t parameters = 0, parameters_without_global_table = 0;
+  bool already_trained = false;  // the directory held the finished run: nothing ran, figures are the recorded ones
 };
 
 // The configuration with the data's dimensions filled in (state and action

@@ -124,6 +124,12 @@ TEST_F(PolicyCli, KilledTrainingResumesToTheSameWeights) {
   auto a = ig::policy::load_policy(p("whole")), b = ig::policy::load_policy(p("killed"));
   for (const auto& w : a.net->module().named_parameters())
     EXPECT_TRUE(torch::equal(w.value(), b.net->module().named_parameters()[w.key()])) << w.key();
+  // Once more on the finished run: nothing trains, the recorded figures are reported.
+  const auto again = run(args.substr(std::string("--quiet --threads 1 ").size()) + p("killed"));
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("policy train: already trained (40 steps in "), std::string::npos) << again.out;
+  EXPECT_EQ(again.out.find("action loss 0.00000"), std::string::npos) << again.out;
+  EXPECT_EQ(ig::policy::checkpoint_steps(p("killed")).back(), 40);
 }
 
 TEST_F(PolicyCli, TrainBadInputs) {
