@@ -73,6 +73,9 @@ target_include_directories(ig_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(ig_core PRIVATE IG_DATA_DIR="${CMAKE_SOURCE_DIR}")
 ig_stage(data   DEPS ig_core ${H5_LIBS})
 ig_stage(sim    DEPS ig_data mujoco::mujoco ${OSMESA_LIB} PNG::PNG)
+# Captions of demo frames from the simulator state (docs/captions.md): no
+# LibTorch, so the CLIP trainer's text side builds and tests in seconds.
+ig_stage(captions DEPS ig_sim)
 # Debian builds cpp-httplib as a compiled library with OpenSSL, zlib and
 # brotli; its header must see the same CPPHTTPLIB_* defines (they change the
 # classes' layout), which its pkg-config file supplies.
@@ -91,7 +94,7 @@ ig_stage(eval   TORCH DEPS ig_policy ig_sim)
 # cli sources go straight into the executable where static registrars survive.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(infoground ${cli_srcs})
-target_link_libraries(infoground PRIVATE ig_eval ig_policy ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core CLI11::CLI11)
+target_link_libraries(infoground PRIVATE ig_eval ig_policy ig_ground ig_clip ig_captions ig_sim ig_vlm ig_concepts ig_data ig_core CLI11::CLI11)
 
 # Tests: tests/<stage>/*.cpp become one executable per stage.
 enable_testing()
@@ -104,6 +107,9 @@ foreach(dir ${test_dirs})
     set(libs ig_${stage})
     if(stage STREQUAL "cli")
       set(libs ig_eval ig_ground ig_clip ig_sim)
+    endif()
+    if(stage STREQUAL "captions")  # counts captions in CLIP's BPE tokens (clip/bpe_tokenizer.h)
+      set(libs ig_captions ig_clip)
     endif()
     if(tsrcs AND (TARGET ig_${stage} OR stage STREQUAL "cli"))
       add_executable(test_${stage} ${tsrcs})

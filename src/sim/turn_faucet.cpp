@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "sim/episode_faucet.h"
 #include "sim/scene_mjcf.h"
 
 namespace ig::sim {
@@ -32,12 +33,7 @@ void TurnFaucet::find_ids() {
 
 void TurnFaucet::reset(uint64_t seed, const nlohmann::json& kw) {
   check_reset_kwargs(kw, {"model_id"});
-  std::string id = faucet_model_for_seed(seed);
-  if (kw.contains("model_id")) {
-    if (!kw.at("model_id").is_string()) fail("reset_kwargs", "model_id", "must be a string (a faucet id)");
-    id = kw.at("model_id").get<std::string>();
-  }
-  faucet_ = &faucet_model(id, "reset_kwargs");
+  faucet_ = &faucet_model_of_reset(kw, seed, "reset_kwargs");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   // ManiSkill2: faucet xy ~ U(+-0.05), yaw ~ U(+-pi/12); the handle starts
