@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -32,6 +33,14 @@ std::string generate(const Scratch& s, const std::string& task) {
   const CliRun g = s.run("demos generate --task " + task + " --num 2 --seed 3 --out " + (s.path / task).string());
   EXPECT_EQ(g.code, 0) << g.err;
   return (s.path / task / "trajectory.state.pd_joint_delta_pos.h5").string();
+}
+
+// One line on stderr, exit code 1, nothing on stdout.
+std::string one_line_error(const CliRun& r) {
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  return r.err;
 }
 
 TEST(CaptionsCli, PrintsFactsAndCaptionsEveryNthFrame) {
@@ -73,23 +82,17 @@ TEST(CaptionsCli, JsonListsEveryEpisodeAndFrame) {
     EXPECT_TRUE(at_goal) << last.dump();
     EXPECT_FALSE(last["caption"].get<std::string>().empty());
   }
+  EXPECT_NE(one_line_error(s.run("clip captions --demos " + demos + " --episode 9"))
+                .find(demos + ": episodes: no episode 9 (the file holds 2)"),
+            std::string::npos);
 }
 
 TEST(CaptionsCli, BadInputIsOneLine) {
   const Scratch s("errors");
-  const std::string demos = generate(s, "PickCube");
-  auto one_line = [](const CliRun& r) {
-    EXPECT_EQ(r.code, 1);
-    EXPECT_EQ(r.out, "");
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    return r.err;
-  };
-  EXPECT_NE(one_line(s.run("clip captions --demos " + demos + " --episode 9")).find(demos + ": episodes: no episode 9 (the file holds 2)"),
-            std::string::npos);
-  EXPECT_NE(one_line(s.run("clip captions --demos " + demos + " --every 0")).find("--every: must be at least 1"),
-            std::string::npos);
   const std::string missing = (s.path / "none.h5").string();
-  EXPECT_NE(one_line(s.run("clip captions --demos " + missing)).find(missing), std::string::npos);
+  EXPECT_NE(one_line_error(s.run("clip captions --demos " + missing)).find(missing), std::string::npos);
+  EXPECT_NE(one_line_error(s.run("clip captions --demos " + missing + " --every 0")).find("--every: must be at least 1"),
+            std::string::npos);
 }
 
 }  // namespace
