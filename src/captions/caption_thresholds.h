@@ -13,12 +13,13 @@ constexpr double kOpenWidth = 0.06;  // m
 
 // Gripper and an object (distances from the TCP to the object's centre, or
 // to the nearest point of the peg's axis):
-// around: the TCP is inside the object's outline, fingers on its sides (the
-// experts' "aligned" phase measures 0.004..0.009).
+// around: the TCP is inside the object's outline, fingers on its sides (in
+// the PickCube and StackCube experts' "aligned" phase it is 4..5 mm from
+// the cube's centre; PegInsertionSide ~9 mm from the peg's axis).
 constexpr double kAroundDist = 0.015;  // m
 // above: horizontally within this of the object and higher than its top by
-// at least kAboveClearance (the "above" phases: 0.0..0.012 horizontally,
-// 1.5..14 cm over the top).
+// at least kAboveClearance (while the cube experts come down from above,
+// the TCP stays within 7 mm of the cube horizontally).
 constexpr double kAboveXy = 0.03, kAboveClearance = 0.01;  // m
 // near: within this distance, otherwise "away".
 constexpr double kNearDist = 0.06;  // m

@@ -15,11 +15,6 @@
 
 namespace ig::test {
 
-inline const std::vector<std::string>& caption_tasks() {
-  static const std::vector<std::string> t{"PickCube", "StackCube", "PegInsertionSide", "TurnFaucet"};
-  return t;
-}
-
 // A demo file of `task` (3 episodes, seed 100, every expert style in turn).
 inline const std::string& caption_demos(const std::string& task) {
   static TempDir dir("caption_demos");

@@ -85,7 +85,8 @@ TEST_P(EveryTask, SameSeedSameCaptionOtherSeedsOtherWordings) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Tasks, EveryTask, ::testing::ValuesIn(ig::test::caption_tasks()));
+// Every task the generator knows (all four of ours: CaptionErrors checks the list).
+INSTANTIATE_TEST_SUITE_P(Tasks, EveryTask, ::testing::ValuesIn(ig::captions::captioned_tasks()));
 
 TEST(CaptionWriter, EveryFactValueHasAtLeastThreePhrasings) {
   const auto values = ig::captions::phrased_values();
