@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "../data/demo_test_util.h"
+#include "../support/temp_dir.h"
 #include "captions/episode_captioner.h"
 #include "data/demo_file.h"
 #include "sim/demo_generation.h"

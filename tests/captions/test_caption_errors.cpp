@@ -2,19 +2,13 @@
 // caption is written.
 #include <gtest/gtest.h>
 
+#include "../data/demo_test_util.h"
+#include "../support/error_of.h"
 #include "caption_demos.h"
-#include "core/error.h"
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ig::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using ig::test::error_of;
 
 TEST(CaptionErrors, MissingGraspFlagOrObservationsNameTheFileAndField) {
   const std::string path = ig::test::caption_demos("PickCube");

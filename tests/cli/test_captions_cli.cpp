@@ -3,13 +3,11 @@
 // errors.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/temp_dir.h"
 #include "program_run.h"
 
 namespace {
@@ -18,15 +16,10 @@ namespace fs = std::filesystem;
 
 using CliRun = ig::test::ProgramRunSplit;
 
-struct Scratch {
-  fs::path path;
-  explicit Scratch(const std::string& name)
-      : path(fs::path(IG_BINARY_DIR) / "test_tmp" / ("captions_cli_" + name + "_" + std::to_string(getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() { fs::remove_all(path); }
-  CliRun run(const std::string& args) const { return ig::test::run_program_split("--quiet " + args, (path / "run").string()); }
+// A scratch directory, and the program run from it.
+struct Scratch : ig::test::TempDir {
+  explicit Scratch(const std::string& name) : TempDir("captions_cli_" + name) {}
+  CliRun run(const std::string& args) const { return ig::test::run_program_split("--quiet " + args, *this / "run"); }
 };
 
 std::string generate(const Scratch& s, const std::string& task) {
@@ -39,7 +32,7 @@ std::string generate(const Scratch& s, const std::string& task) {
 std::string one_line_error(const CliRun& r) {
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(ig::test::line_count(r.err), 1) << r.err;
   return r.err;
 }
 
