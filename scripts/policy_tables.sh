@@ -38,7 +38,8 @@ evaluate() {
   done
   for c in $curve; do
     [ "${name%_s*}" = "$c" ] || continue
-    for ck in "$dir"/checkpoint_*.json; do
+    # the newest checkpoint is results_seen.json already
+    for ck in $(ls "$dir"/checkpoint_*.json | sort | head -n -1); do
       local step
       step=$(basename "$ck" .json); step=$((10#${step#checkpoint_}))
       local r="$dir/curve_seen_$step.json"
