@@ -86,12 +86,13 @@ ig_stage(ground TORCH DEPS ig_vlm)
 find_package(OpenMP REQUIRED)  # policy: each data-parallel worker sets its own OpenMP thread count
 ig_stage(policy TORCH DEPS ig_ground ig_sim ZLIB::ZLIB OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 ig_stage(eval   TORCH DEPS ig_policy ig_sim)
+ig_stage(report DEPS ig_ground ig_sim)  # HTML report: grounding results, key frames (replay), policy results
 
 # The program. Subcommands register themselves (src/cli/command.h), so the
 # cli sources go straight into the executable where static registrars survive.
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(infoground ${cli_srcs})
-target_link_libraries(infoground PRIVATE ig_eval ig_policy ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core CLI11::CLI11)
+target_link_libraries(infoground PRIVATE ig_report ig_eval ig_policy ig_ground ig_clip ig_sim ig_vlm ig_concepts ig_data ig_core CLI11::CLI11)
 
 # Tests: tests/<stage>/*.cpp become one executable per stage.
 enable_testing()
@@ -119,6 +120,10 @@ endforeach()
 # CLI tests run the real program.
 if(TARGET test_cli)
   add_dependencies(test_cli infoground)
+endif()
+# The report's browser test runs the real program too.
+if(TARGET test_report)
+  add_dependencies(test_report infoground)
 endif()
 
 # Benchmarks: bench/*.cpp, each its own program.

@@ -63,3 +63,17 @@ done
 "$ig" policy table --results "${results[@]}" | tee "$out/policy/table.md"
 echo
 echo "outputs in $out: demos/, scores.h5, keys_*.json, eval_*.txt|json, policy/*/ (checkpoints, results_*.json), policy/table.md"
+
+# ---- report: one self-contained HTML page of this run (infoground report,
+# docs/report.md): grounding-error tables, f^c curves, key frames, and the
+# policies' success tables and learning curves when policy results exist.
+echo
+echo "== report: one HTML page of this run"
+report_demos=$(ls "$out"/demos/*.h5 | head -n 1)
+report_policy=()
+for f in "$out"/policy/*/results_*.json; do
+  [ -e "$f" ] && report_policy+=(--policy-results "$f")
+done
+"$ig" report --demos "$report_demos" --concepts "concepts/$task.json" --scores "$out/scores.h5" \
+  --keys "$out/keys_infoground.json" "$out/keys_vlm_only.json" "${report_policy[@]}" --out "$out/report.html"
+echo "report: $out/report.html (open it in a browser; it needs no network)"

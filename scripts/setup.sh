@@ -22,7 +22,12 @@ PACKAGES=(
   libssl-dev              # SHA-256 fingerprints tying files together (demo .h5/.json pair, scores to their concepts)
   clang libclang-rt-14-dev  # `make fuzz` (libFuzzer) and `make test-asan`
   python3-h5py            # tests cross-check our HDF5 files with an independent reader (/usr/bin/python3)
+  nodejs                  # report: npm installs the charting library it inlines (package-lock.json)
+  chromium                # report: the browser test renders the page headless and checks its charts
 )
+# npm is its own Debian package, but a nodejs from elsewhere may carry (and
+# conflict with) it: ask for it only when no npm is on PATH.
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -31,13 +36,22 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#PACKAGES[@]} packages present"
-  exit 0
+else
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  echo "setup: done"
 fi
 
-echo "setup: installing ${missing[*]}"
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-echo "setup: done"
+# The report's charting library (Vega, Vega-Lite, vega-embed) at the versions
+# and checksums package-lock.json pins, into node_modules/ (git-ignored);
+# `npm ci` again only when the lock file changed since the last install.
+cd "$(dirname "$0")/.."
+if ! cmp -s package-lock.json node_modules/.package-lock.json.installed; then
+  echo "setup: npm ci (report charting library)"
+  npm ci --no-audit --no-fund --ignore-scripts --loglevel=error
+  cp package-lock.json node_modules/.package-lock.json.installed
+fi

@@ -1,5 +1,6 @@
 #pragma once
-// Writes an RGB image [H, W, 3] (top row first) as a PNG, atomically.
+// RGB images [H, W, 3] (top row first) as PNG, through libpng: to a file
+// (atomically) or to bytes in memory (the report inlines them).
 #include <cstdint>
 #include <string>
 
@@ -8,5 +9,7 @@
 namespace ig::sim {
 
 void write_png(const std::string& path, const Array<uint8_t>& rgb);
+// The PNG file's bytes; `where` names the image in errors.
+std::string encode_png(const Array<uint8_t>& rgb, const std::string& where);
 
 }  // namespace ig::sim
