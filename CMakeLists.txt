@@ -86,7 +86,7 @@ ig_stage(ground TORCH DEPS ig_vlm)
 find_package(OpenMP REQUIRED)  # policy: each data-parallel worker sets its own OpenMP thread count
 ig_stage(policy TORCH DEPS ig_ground ig_sim ZLIB::ZLIB OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 ig_stage(eval   TORCH DEPS ig_policy ig_sim)
-ig_stage(report DEPS ig_ground ig_sim)  # HTML report: grounding results, key frames (replay), policy results
+ig_stage(report TORCH DEPS ig_eval)  # HTML report: grounding results, key frames (replay), policy results (eval/: torch through its rollout header)
 
 # The program. Subcommands register themselves (src/cli/command.h), so the
 # cli sources go straight into the executable where static registrars survive.

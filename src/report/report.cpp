@@ -8,6 +8,8 @@
 #include "core/progress.h"
 #include "core/version.h"
 #include "data/demo_file.h"
+#include "eval/policy_results.h"
+#include "eval/success_table.h"
 #include "report/chart_library.h"
 #include "report/grounding_results.h"
 #include "report/key_frames.h"
@@ -48,9 +50,9 @@ std::string build_report(const ReportOptions& o) {
   const GroundingResults g = load_grounding(o.keys, demos, spec, o.concepts);
   const Scores scores = read_scores(o.scores);
   validate_scores_against(scores, o.scores, demos, spec);
-  std::vector<PolicyResult> policy;
-  for (const auto& f : o.policy_results) policy.push_back(read_policy_result(f));
-  const std::vector<SuccessCell> cells = success_table(policy);
+  std::vector<eval::PolicyResults> policy;
+  for (const auto& f : o.policy_results) policy.push_back(eval::read_results(f));
+  const std::vector<eval::SuccessTable> tables = eval::success_tables(policy);
 
   std::vector<int64_t> shown = o.trajectories.empty() ? default_trajectories(g) : o.trajectories;
   for (int64_t i : shown)
@@ -120,10 +122,12 @@ std::string build_report(const ReportOptions& o) {
                montages);
   if (!policy.empty())
     h += section("policy", "Policies",
-                 "Success rate of each policy (architecture + the key states it was trained with) per task and split: "
-                 "mean ± standard deviation over train seeds, each at its last evaluated step; then the learning "
-                 "curves (mean over seeds, one dot per seed).",
-                 success_table_html(cells) + chart_div("chart-learning"));
+                 "The paper's success tables, the numbers of <code>infoground policy table --json</code> on the same "
+                 "results files: success % (a sub-task's rate for Peg grasp and align), mean ± sample standard "
+                 "deviation over runs (a run: one model directory on one split, at its newest evaluated "
+                 "checkpoint), n runs. Then the learning curves: success % at every evaluated checkpoint, mean "
+                 "over the runs at that step (each run's own point shown faintly).",
+                 success_tables_html(tables) + chart_div("chart-learning"));
   h += "</main>\n<footer>infoground " + std::string(INFOGROUND_VERSION) + " · charts: Vega " + lib.vega.version +
        ", Vega-Lite " + lib.vega_lite.version + ", vega-embed " + lib.vega_embed.version + "</footer>\n";
   h += "<script type=\"application/json\" id=\"ig-data\">" + script_json({{"version", 1}, {"charts", charts}}) +

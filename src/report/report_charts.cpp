@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "eval/success_table.h"
 #include "vlm/compatibility.h"
 
 namespace ig::report {
@@ -159,34 +160,60 @@ json paraphrase_spread_chart(const GroundingResults& g, const ConceptSpec& spec,
                                                     {{"field", "mae"}, {"title", "MAE"}, {"format", ".2f"}}})}}}}})}};
 }
 
-json learning_curves_chart(const std::vector<PolicyResult>& results) {
-  json values = json::array();
-  std::vector<std::string> columns;
+std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResults>& results) {
+  std::vector<CurvePoint> points;
   for (const auto& r : results) {
-    if (std::find(columns.begin(), columns.end(), r.column()) == columns.end()) columns.push_back(r.column());
-    values.push_back({{"col", r.column()}, {"row", r.row()}, {"seed", r.train_seed}, {"step", r.step},
-                      {"sr", r.success_rate}});
+    const std::string panel = r.task + " / " + r.split, method = eval::method_label(r.model);
+    auto it = std::find_if(points.begin(), points.end(), [&](const CurvePoint& p) {
+      return p.panel == panel && p.method == method && p.step == r.model.step;
+    });
+    if (it == points.end()) it = points.insert(points.end(), CurvePoint{panel, method, r.model.step, 0.0, 0});
+    it->success += 100.0 * r.success_rate();
+    ++it->n;
   }
+  for (auto& p : points) p.success /= p.n;
+  return points;
+}
+
+json learning_curves_chart(const std::vector<eval::PolicyResults>& results) {
+  json values = json::array();
+  std::vector<std::string> panels, methods;
+  for (const auto& p : learning_curve_points(results)) {
+    if (std::find(panels.begin(), panels.end(), p.panel) == panels.end()) panels.push_back(p.panel);
+    if (std::find(methods.begin(), methods.end(), p.method) == methods.end()) methods.push_back(p.method);
+    values.push_back({{"kind", "mean"}, {"panel", p.panel}, {"method", p.method}, {"step", p.step},
+                      {"success", p.success}, {"n", p.n}});
+  }
+  for (const auto& r : results)
+    values.push_back({{"kind", "run"}, {"panel", r.task + " / " + r.split}, {"method", eval::method_label(r.model)},
+                      {"seed", r.model.train_seed}, {"step", r.model.step}, {"success", 100.0 * r.success_rate()}});
   const json x = {{"field", "step"}, {"type", "quantitative"}, {"title", "training step"}};
-  const json color = {{"field", "row"}, {"type", "nominal"}, {"title", "policy"}};
+  const json y = {{"field", "success"}, {"type", "quantitative"}, {"title", "success %"},
+                  {"scale", {{"domain", {0, 100}}}}};
+  const json color = {{"field", "method"}, {"type", "nominal"}, {"sort", methods}, {"title", "method"}};
   return {{"$schema", kSchema},
           {"data", {{"values", values}}},
-          {"facet", {{"column", sorted_header(columns, "col")}}},
+          {"facet", {{"column", sorted_header(panels, "panel")}}},
           {"spec",
            {{"width", 260},
             {"height", 170},
             {"layer",
-             json::array({{{"mark", {{"type", "line"}, {"point", true}}},
-                           {"encoding", {{"x", x},
-                                         {"y", {{"aggregate", "mean"}, {"field", "sr"}, {"type", "quantitative"},
-                                                {"title", "success rate"}, {"scale", {{"domain", {0, 1}}}}}},
-                                         {"color", color}}}},
-                          {{"mark", {{"type", "point"}, {"opacity", 0.35}, {"filled", true}}},
-                           {"encoding", {{"x", x}, {"y", {{"field", "sr"}, {"type", "quantitative"}}}, {"color", color},
-                                         {"tooltip", json::array({{{"field", "row"}, {"title", "policy"}},
+             json::array({{{"transform", json::array({{{"filter", "datum.kind === 'mean'"}}})},
+                           {"mark", {{"type", "line"}, {"point", true}}},
+                           {"encoding", {{"x", x}, {"y", y}, {"color", color},
+                                         {"tooltip", json::array({{{"field", "method"}},
+                                                                  {{"field", "step"}},
+                                                                  {{"field", "success"}, {"title", "mean success %"},
+                                                                   {"format", ".1f"}},
+                                                                  {{"field", "n"}, {"title", "runs"}}})}}}},
+                          {{"transform", json::array({{{"filter", "datum.kind === 'run'"}}})},
+                           {"mark", {{"type", "point"}, {"opacity", 0.35}, {"filled", true}}},
+                           {"encoding", {{"x", x}, {"y", y}, {"color", color},
+                                         {"tooltip", json::array({{{"field", "method"}},
                                                                   {{"field", "seed"}, {"title", "train seed"}},
                                                                   {{"field", "step"}},
-                                                                  {{"field", "sr"}, {"title", "success rate"}}})}}}}})}}}};
+                                                                  {{"field", "success"}, {"title", "success %"},
+                                                                   {"format", ".1f"}}})}}}}})}}}};
 }
 
 }  // namespace ig::report

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "concepts/concept_spec.h"
+#include "eval/policy_results.h"
 #include "report/grounding_results.h"
-#include "report/policy_results.h"
 #include "vlm/scores_file.h"
 
 namespace ig::report {
@@ -35,8 +35,21 @@ nlohmann::json key_curves_chart(const GroundingResults& g, const ConceptSpec& sp
 // wording alone moves the key.
 nlohmann::json paraphrase_spread_chart(const GroundingResults& g, const ConceptSpec& spec, const Scores& scores);
 
-// Success rate against training step, one panel per task / split, one line
-// per arch + keys method (mean over train seeds, each seed's points shown).
-nlohmann::json learning_curves_chart(const std::vector<PolicyResult>& results);
+// Success % against model.step, one panel per task / split, one line per
+// method (eval::method_label: "BC", "DT", "CoTPC (<keys>)"): at each step
+// the mean over the results there (the train seeds' runs), each run's own
+// point shown faintly. Every evaluated checkpoint counts, not only a run's
+// newest as in the success tables.
+nlohmann::json learning_curves_chart(const std::vector<eval::PolicyResults>& results);
+
+// The learning curves' lines: (task / split, method, step) -> mean success %
+// and the number of results averaged, in first-seen panel and method order.
+struct CurvePoint {
+  std::string panel, method;
+  int64_t step = 0;
+  double success = 0;  // %, 0..100
+  int n = 0;
+};
+std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResults>& results);
 
 }  // namespace ig::report

@@ -139,34 +139,44 @@ std::string montages_html(const GroundingResults& g, const ConceptSpec& spec, co
   return h;
 }
 
-std::string success_table_html(const std::vector<SuccessCell>& cells) {
-  std::vector<std::string> rows, columns;
-  std::map<std::pair<std::string, std::string>, const SuccessCell*> at;
-  for (const auto& c : cells) {
-    if (std::find(rows.begin(), rows.end(), c.row) == rows.end()) rows.push_back(c.row);
-    if (std::find(columns.begin(), columns.end(), c.column) == columns.end()) columns.push_back(c.column);
-    at[{c.row, c.column}] = &c;
-  }
-  std::string h = "<table class=\"metrics\"><thead><tr><th class=\"method\">policy</th>";
-  for (const auto& col : columns) h += "<th>" + html_escape(col) + "</th>";
-  h += "</tr></thead><tbody>";
-  for (const auto& row : rows) {
-    h += "<tr><td class=\"method\">" + html_escape(row) + "</td>";
-    for (const auto& col : columns) {
-      const auto it = at.find({row, col});
-      if (it == at.end()) {
-        h += "<td>—</td>";
-        continue;
+std::string success_tables_html(const std::vector<eval::SuccessTable>& tables) {
+  std::string h;
+  for (size_t ti = 0; ti < tables.size(); ++ti) {
+    const eval::SuccessTable& t = tables[ti];
+    if (t.rows.empty()) continue;
+    std::vector<size_t> cols;
+    for (size_t c = 0; c < t.columns.size(); ++c)
+      for (const auto& row : t.cells)
+        if (row[c].n > 0) {
+          cols.push_back(c);
+          break;
+        }
+    const std::string number = std::to_string(ti + 1);
+    h += "<table class=\"metrics success\"><caption>" + html_escape(t.title) +
+         "</caption><thead><tr><th class=\"method\">method</th>";
+    for (size_t c : cols) h += "<th>" + html_escape(t.columns[c]) + "</th>";
+    h += "</tr></thead><tbody>";
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      const std::string& row = t.rows[r];
+      h += "<tr><td class=\"method\">" + html_escape(row) + "</td>";
+      for (size_t c : cols) {
+        const eval::TableCell& cell = t.cells[r][c];
+        const std::string& col = t.columns[c];
+        if (cell.n == 0) {
+          h += "<td>–</td>";
+          continue;
+        }
+        h += "<td><span" + check({"p", number, row, col, "mean"}) + ">" + fixed(cell.mean, 1) + "</span> ± <span" +
+             check({"p", number, row, col, "spread"}) + ">" + fixed(cell.spread, 1) +
+             "</span> <span class=\"n\">(n <span" + check({"p", number, row, col, "n"}) + ">" +
+             std::to_string(cell.n) + "</span>)</span></td>";
       }
-      const SuccessCell& c = *it->second;
-      h += "<td><span" + check({"p", row, col, "mean"}) + ">" + fixed(100 * c.mean, 1) + "</span>% ± <span" +
-           check({"p", row, col, "spread"}) + ">" + fixed(100 * c.spread, 1) + "</span> <span class=\"n\">(<span" +
-           check({"p", row, col, "seeds"}) + ">" + std::to_string(c.seeds) + "</span> seed" + (c.seeds == 1 ? "" : "s") +
-           ", step " + std::to_string(c.step) + ")</span></td>";
+      h += "</tr>";
     }
-    h += "</tr>";
+    h += "</tbody></table>";
   }
-  return h + "</tbody></table>";
+  if (h.empty()) h = "<p class=\"note\">No result falls in any of the paper's tables (their tasks and splits).</p>";
+  return h;
 }
 
 }  // namespace ig::report

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "concepts/concept_spec.h"
+#include "eval/success_table.h"
 #include "report/grounding_results.h"
 #include "report/key_frames.h"
-#include "report/policy_results.h"
 
 namespace ig::report {
 
@@ -27,8 +27,11 @@ std::string grounding_table_html(const GroundingResults& g, const ConceptSpec& s
 std::string montages_html(const GroundingResults& g, const ConceptSpec& spec, const std::vector<int64_t>& trajectories,
                           KeyFrames& frames);
 
-// Rows arch + keys method, columns task / split, "mean ± spread (n seeds)".
-// data-check "p|<row>|<column>|mean|spread|seeds" (percent for mean and spread).
-std::string success_table_html(const std::vector<SuccessCell>& cells);
+// The paper's success tables (eval/success_table.h, the numbers of
+// `policy table --json`), one HTML table each, a cell "mean ± spread (n N)"
+// in success %. As `policy table` prints them: tables no result reached are
+// left out, and so are columns no result reached.
+// data-check "p|<table number>|<method>|<column>|<mean, spread or n>".
+std::string success_tables_html(const std::vector<eval::SuccessTable>& tables);
 
 }  // namespace ig::report

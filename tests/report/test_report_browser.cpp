@@ -4,8 +4,9 @@
 // Chromium. Checks: the page finishes without a console message or error,
 // every chart drew data marks, every number in the grounding table equals
 // `ground-eval --json` of the same keys file, every key index shown equals
-// the keys file, policy tables equal the fixture values worked out by hand,
-// and a screenshot is written. Bad inputs: exit 1, one line, no report.
+// the keys file, every success-table cell equals `policy table --json` of
+// the same results files (written by eval::write_results), and a screenshot
+// is written. Bad inputs: exit 1, one line, no report.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -22,6 +23,7 @@
 #include "data/demo_file.h"
 #include "ground/key_truth.h"
 #include "ground/keys_file.h"
+#include "policy_runs.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -199,7 +201,8 @@ TEST_F(ReportBrowser, ChartsRenderAndNumbersEqualGroundEval) {
   const ig::DemoReader d(demos());
   const ig::ConceptSpec spec = ig::read_concept_spec(concepts());
   const ig::Keys vlm = ig::read_keys(p("keys_vlm.json"));
-  const auto truth = ig::true_key_times(vlm, p("keys_vlm.json"), d, spec, concepts());
+  const ig::KeyTruth truth = ig::true_key_times(vlm, p("keys_vlm.json"), d, spec, concepts());
+  ASSERT_TRUE(truth.complete());
   int keys_shown = 0;
   for (const auto& [key, text] : c.numbers) {
     if (key.rfind("key|", 0) != 0) continue;
@@ -208,7 +211,7 @@ TEST_F(ReportBrowser, ChartsRenderAndNumbersEqualGroundEval) {
     for (std::string s; std::getline(ss, s, '|');) part.push_back(s);
     ASSERT_EQ(part.size(), 4u) << key;
     const int64_t i = std::stoll(part[2]), k = std::stoll(part[3]);
-    const int64_t expected = part[1] == "ground truth" ? truth[i][k]
+    const int64_t expected = part[1] == "ground truth" ? truth.times[i][k]
                              : ig::read_keys(p(files.at(part[1]))).trajectories[i].keys[k].index;
     EXPECT_EQ(std::stoll(text), expected) << key;
     ++keys_shown;
@@ -224,24 +227,34 @@ TEST_F(ReportBrowser, ChartsRenderAndNumbersEqualGroundEval) {
   EXPECT_EQ(slurp(shot).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
-TEST_F(ReportBrowser, PolicyResultsAddSuccessTableAndLearningCurves) {
-  const std::string fx = std::string(IG_SOURCE_DIR) + "/tests/report/fixtures/";
+TEST_F(ReportBrowser, PolicyResultsAddSuccessTablesAndLearningCurves) {
   std::string results;
-  for (const auto& e : fs::directory_iterator(fx)) results += " " + e.path().string();
+  for (const auto& f : ig::report_test::write_policy_runs(dir / "policy")) results += " " + f;
   const std::string html = p("policy.html");
   const ProgramRun r = run(report(demos(), "--keys " + p("keys_vlm.json") + " --trajectories 1 --policy-results" + results +
                                         " --out " + html));
   ASSERT_EQ(r.code, 0) << r.err;
   const PageCheck c = open_in_browser(html);
   expect_healthy(c, {"chart-errors", "chart-curves", "chart-paraphrases", "chart-learning"});
-  // Worked out by hand from the fixtures: seeds 0 and 1 at step 2000 give
-  // 0.75 and 0.65.
-  expect_shown("mean", c.numbers.at("p|cotpc + infoground|PickCube / seen|mean"), 70.0);
-  expect_shown("spread", c.numbers.at("p|cotpc + infoground|PickCube / seen|spread"), 100 * std::sqrt(0.005));
-  EXPECT_EQ(c.numbers.at("p|cotpc + infoground|PickCube / seen|seeds"), "2");
-  expect_shown("unseen", c.numbers.at("p|cotpc + infoground|PickCube / unseen|mean"), 55.0);
-  expect_shown("bc", c.numbers.at("p|bc + no keys|PickCube / seen|mean"), 35.0);
-  EXPECT_EQ(c.numbers.count("p|bc + no keys|PickCube / unseen|mean"), 0u);
+  // Every cell of `policy table --json` on the same files, as shown.
+  const ProgramRun t = run("policy table --json --results" + results);
+  ASSERT_EQ(t.code, 0) << t.err;
+  const json tables = json::parse(t.out);
+  size_t cells = 0;
+  for (size_t ti = 0; ti < tables.size(); ++ti)
+    for (const auto& row : tables[ti]["rows"])
+      for (const auto& [col, cell] : row["cells"].items()) {
+        const std::string key = "p|" + std::to_string(ti + 1) + "|" + row["method"].get<std::string>() + "|" + col + "|";
+        ASSERT_TRUE(c.numbers.count(key + "mean")) << key;
+        expect_shown(key + "mean", c.numbers.at(key + "mean"), cell["mean"].get<double>());
+        expect_shown(key + "spread", c.numbers.at(key + "spread"), cell["spread"].get<double>());
+        EXPECT_EQ(c.numbers.at(key + "n"), std::to_string(cell["n"].get<int>())) << key;
+        ++cells;
+      }
+  EXPECT_EQ(cells, 10u) << t.out;  // tests/report/policy_runs.h: 4 + 1 + 2 + 3 cells in Tables 1-4
+  size_t shown = 0;
+  for (const auto& [key, text] : c.numbers) shown += key.rfind("p|", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(shown, 3 * cells);
 }
 
 TEST_F(ReportBrowser, FramesAreReRenderedByReplayWhenTheFileHasNone) {
