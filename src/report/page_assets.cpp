@@ -24,6 +24,9 @@ table.metrics td.method, table.metrics th.method { text-align: left; }
 table.metrics tr.first td { border-top: 1px solid #b9c2cb; }
 table.metrics tr.overall td { background: #fbfbf4; font-weight: 600; }
 table.metrics td.best { color: #0b6e2e; font-weight: 700; }
+table.success { margin: 4px 0 18px; }
+table.success caption { text-align: left; font-weight: 600; padding: 0 0 6px; white-space: nowrap; }
+table.success .n { color: var(--muted); font-size: 12px; }
 .swatch { display: inline-block; width: 10px; height: 10px; border-radius: 2px; margin-right: 6px; vertical-align: baseline; }
 .chart { margin: 6px 0 4px; }
 .montage { border-collapse: collapse; margin: 8px 0 22px; }

@@ -124,7 +124,9 @@ json key_curves_chart(const GroundingResults& g, const ConceptSpec& spec, const 
                    {"encoding",
                     {{"x", x},
                      {"color", {{"field", "m"}, {"type", "nominal"}, {"scale", method_color_scale(g)}, {"title", "key"}}},
-                     {"strokeDash", {{"field", "m"}, {"type", "nominal"}, {"title", "key"}}},
+                     // The same domain as the colour: one legend for both.
+                     {"strokeDash", {{"field", "m"}, {"type", "nominal"}, {"title", "key"},
+                                     {"scale", {{"domain", method_color_scale(g)["domain"]}}}}},
                      {"tooltip", json::array({{{"field", "m"}, {"title", "key"}}, {{"field", "t"}, {"title", "t"}}})}}}}})}}},
           {"resolve", {{"scale", {{"y", "independent"}, {"x", "independent"}}}}}};
 }

@@ -63,20 +63,37 @@ class ReportBrowser : public ::testing::Test {
     fs::remove_all(dir);
     fs::create_directories(dir);
     // The same 4 episodes twice: with 64x64 frames stored, and without.
-    ASSERT_EQ(run("demos generate --task PickCube --num 4 --seed 0 --workers 1 --render 64 --out " + p("framed")).code, 0);
-    ASSERT_EQ(run("demos generate --task PickCube --num 4 --seed 0 --workers 1 --out " + p("plain")).code, 0);
-    ASSERT_EQ(run("score --vlm synthetic --preset medium --seed 0 --demos " + demos() + " --concepts " + concepts() +
-                  " --out " + p("scores.h5"))
-                  .code,
-              0);
-    ASSERT_EQ(run(ground("vlm-only", "keys_vlm.json")).code, 0);
-    ASSERT_EQ(run(ground("clip-threshold", "keys_threshold.json")).code, 0);
+    setup_failed =
+        !(step("demos generate --task PickCube --num 4 --seed 0 --workers 1 --render 64 --out " + p("framed")) &&
+          step("demos generate --task PickCube --num 4 --seed 0 --workers 1 --out " + p("plain")) &&
+          step("score --vlm synthetic --preset medium --seed 0 --demos " + demos() + " --concepts " + concepts() +
+               " --out " + p("scores.h5")) &&
+          step(ground("vlm-only", "keys_vlm.json")) && step(ground("clip-threshold", "keys_threshold.json")));
   }
+  static bool step(const std::string& args) {
+    const ProgramRun r = run(args);
+    if (r.code != 0) ADD_FAILURE() << "infoground " << args << "\n" << r.err;
+    return r.code == 0;
+  }
+  // A failure in SetUpTestSuite alone does not fail the tests in ctest (an
+  // ASSERT there even shows as a skip of each, which ctest counts as no
+  // failure): each test fails itself instead.
+  void SetUp() override {
+    if (setup_failed) FAIL() << "the suite's setup failed (demos, scores or keys): see its first test's output";
+  }
+  static inline bool setup_failed = false;
   static void TearDownTestSuite() {
     if (!::testing::Test::HasFailure()) fs::remove_all(dir);
   }
   static std::string p(const std::string& f) { return (dir / f).string(); }
-  static std::string demos() { return p("framed/PickCube.h5"); }
+  // The one .h5 `demos generate` wrote into `sub` (its name says the
+  // observation mode and controller, data/demo_file.h).
+  static std::string h5_in(const std::string& sub) {
+    for (const auto& e : fs::directory_iterator(dir / sub))
+      if (e.path().extension() == ".h5") return e.path().string();
+    return p(sub + "/none.h5");
+  }
+  static std::string demos() { return h5_in("framed"); }
   static std::string concepts() { return std::string(IG_SOURCE_DIR) + "/concepts/PickCube.json"; }
   static std::string ground(const std::string& method, const std::string& out) {
     return "ground --demos " + demos() + " --concepts " + concepts() + " --scores " + p("scores.h5") + " --method " +
@@ -260,7 +277,7 @@ TEST_F(ReportBrowser, PolicyResultsAddSuccessTablesAndLearningCurves) {
 TEST_F(ReportBrowser, FramesAreReRenderedByReplayWhenTheFileHasNone) {
   // Keys of the framed file fit the plain one: same episodes.
   const ProgramRun a = run(report(demos(), "--keys " + p("keys_vlm.json") + " --trajectories 0,2 --out " + p("a.html")));
-  const ProgramRun b = run(report(p("plain/PickCube.h5"),
+  const ProgramRun b = run(report(h5_in("plain"),
                            "--keys " + p("keys_vlm.json") + " --trajectories 0,2 --frame-size 64 --out " + p("b.html")));
   ASSERT_EQ(a.code, 0) << a.err;
   ASSERT_EQ(b.code, 0) << b.err;
