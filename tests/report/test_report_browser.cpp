@@ -62,10 +62,10 @@ class ReportBrowser : public ::testing::Test {
     dir = fs::path(IG_BINARY_DIR) / "test_tmp" / ("report_" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
-    // The same 4 episodes twice: with 64x64 frames stored, and without.
+    // 4 episodes with 64x64 frames stored (the same without frames: only
+    // where a test needs them).
     setup_failed =
         !(step("demos generate --task PickCube --num 4 --seed 0 --workers 1 --render 64 --out " + p("framed")) &&
-          step("demos generate --task PickCube --num 4 --seed 0 --workers 1 --out " + p("plain")) &&
           step("score --vlm synthetic --preset medium --seed 0 --demos " + demos() + " --concepts " + concepts() +
                " --out " + p("scores.h5")) &&
           step(ground("vlm-only", "keys_vlm.json")) && step(ground("clip-threshold", "keys_threshold.json")));
@@ -275,7 +275,8 @@ TEST_F(ReportBrowser, PolicyResultsAddSuccessTablesAndLearningCurves) {
 }
 
 TEST_F(ReportBrowser, FramesAreReRenderedByReplayWhenTheFileHasNone) {
-  // Keys of the framed file fit the plain one: same episodes.
+  // The same episodes without frames: keys of the framed file fit them.
+  ASSERT_TRUE(step("demos generate --task PickCube --num 4 --seed 0 --workers 1 --out " + p("plain")));
   const ProgramRun a = run(report(demos(), "--keys " + p("keys_vlm.json") + " --trajectories 0,2 --out " + p("a.html")));
   const ProgramRun b = run(report(h5_in("plain"),
                            "--keys " + p("keys_vlm.json") + " --trajectories 0,2 --frame-size 64 --out " + p("b.html")));
