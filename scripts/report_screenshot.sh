@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A screenshot of a report page for the docs (docs/pictures/report_demo.png
 # is the demo's: `bash scripts/report_screenshot.sh out/demo/report.html`).
-# Not part of the tests: a tall page takes Chromium minutes on a busy
-# machine, and the browser test only needs a viewport.
+# Not part of the tests: it needs the demo's outputs (`make demo`), and the
+# browser test writes its own screenshot of its own small page.
 # Usage: scripts/report_screenshot.sh REPORT.html [OUT.png] [WIDTH,HEIGHT]
 set -euo pipefail
 html=$(realpath "${1:?report.html}")
