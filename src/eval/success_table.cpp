@@ -139,18 +139,23 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
   };
 }
 
+std::vector<size_t> reached_columns(const SuccessTable& t) {
+  std::vector<size_t> cols;
+  for (size_t c = 0; c < t.columns.size(); ++c)
+    for (const auto& row : t.cells)
+      if (row[c].n > 0) {
+        cols.push_back(c);
+        break;
+      }
+  return cols;
+}
+
 std::string format_markdown(const std::vector<SuccessTable>& tables) {
   std::string s;
   for (const auto& t : tables) {
     if (t.rows.empty()) continue;
     // Columns no run reached are left out (every table is still complete in --json).
-    std::vector<size_t> cols;
-    for (size_t c = 0; c < t.columns.size(); ++c)
-      for (const auto& row : t.cells)
-        if (row[c].n > 0) {
-          cols.push_back(c);
-          break;
-        }
+    const std::vector<size_t> cols = reached_columns(t);
     s += "### " + t.title + "\n\n| method |";
     for (size_t c : cols) s += " " + t.columns[c] + " |";
     s += "\n|---|";

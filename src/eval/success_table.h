@@ -35,6 +35,9 @@ struct SuccessTable {
 std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& results, bool all_checkpoints = false);
 
 std::string method_label(const ModelInfo& m);
+// The columns of `t` that hold at least one result, in order (what the
+// markdown and HTML tables show).
+std::vector<size_t> reached_columns(const SuccessTable& t);
 std::string format_markdown(const std::vector<SuccessTable>& tables);
 nlohmann::json tables_to_json(const std::vector<SuccessTable>& tables);
 

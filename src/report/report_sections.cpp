@@ -144,13 +144,7 @@ std::string success_tables_html(const std::vector<eval::SuccessTable>& tables) {
   for (size_t ti = 0; ti < tables.size(); ++ti) {
     const eval::SuccessTable& t = tables[ti];
     if (t.rows.empty()) continue;
-    std::vector<size_t> cols;
-    for (size_t c = 0; c < t.columns.size(); ++c)
-      for (const auto& row : t.cells)
-        if (row[c].n > 0) {
-          cols.push_back(c);
-          break;
-        }
+    const std::vector<size_t> cols = eval::reached_columns(t);
     const std::string number = std::to_string(ti + 1);
     h += "<table class=\"metrics success\"><caption>" + html_escape(t.title) +
          "</caption><thead><tr><th class=\"method\">method</th>";
