@@ -1,9 +1,10 @@
 // Grounding on outside demos (issue 10): the real ManiSkill3 recordings in
-// tests/fixtures/maniskill3/ (PickCube-v1, StackCube-v1; 10 motion-planner
-// demos each) placed state by state into our scenes
+// tests/fixtures/maniskill3/ (PickCube-v1, StackCube-v1, PegInsertionSide-v1;
+// 10 motion-planner demos each) placed state by state into our scenes
 // (sim/recorded_state_scene.h), and every method measured against the
 // state-derived truth: the bundled spec's concepts that have an
-// outside_event (grasp and success / cube A on cube B), scored by the
+// outside_event (grasp and success / cube A on cube B / grasp, pre-inserted
+// and success; an episode in which one never happens is skipped), scored by the
 // synthetic VLM built from those same events. Prints markdown.
 //
 //   bench_outside [--seeds 3] [--epochs 40] [--preset medium]
@@ -130,7 +131,8 @@ int main(int argc, char** argv) {
                 a.preset.c_str(), (long long)a.epochs, (long long)a.seeds - 1);
     std::printf("| file | episodes scored | concepts (outside events) | TCP-to-object at the recorded grasp | our contact grasp there |\n|---|---|---|---|---|\n");
     std::vector<std::pair<std::string, Outside>> sets;
-    for (const char* f : {"PickCube-v1_20241202_082132.h5", "StackCube-v1_20241130_220123.h5"}) {
+    for (const char* f : {"PickCube-v1_20241202_082132.h5", "StackCube-v1_20241130_220123.h5",
+                          "PegInsertionSide-v1_20241130_220352.h5"}) {
       sets.emplace_back(f, load(dir + f));
       const Outside& o = sets.back().second;
       std::string ev;

@@ -66,6 +66,16 @@ void PegInsertionSide::reset(uint64_t seed, const nlohmann::json& kw) {
   finish_reset();
 }
 
+void PegInsertionSide::build_recorded(const PegSize& s, std::array<double, 2> center,
+                                      const std::array<double, 7>& box) {
+  validate_peg_size(s, "recorded peg");
+  size_ = s;
+  rebuild(peg_body_mjcf(s, {0, -0.2, s.radius}, yaw_quat(kPi / 2)) +
+          box_with_hole_mjcf(s, center, {box[0], box[1], box[2]}, {box[3], box[4], box[5], box[6]}));
+  find_ids();
+  mj_forward(model_.get(), data_.get());
+}
+
 std::array<double, 3> PegInsertionSide::peg_head_pos() const {
   const mjtNum* p = data()->site_xpos + 3 * peg_head_site_;
   return {p[0], p[1], p[2]};
@@ -88,6 +98,13 @@ std::array<double, 3> PegInsertionSide::in_hole_frame(const std::array<double, 3
   return out;
 }
 
+bool PegInsertionSide::aligned_with_hole() const {
+  const auto head = in_hole_frame(peg_head_pos());
+  const auto pp = peg_pose();
+  const auto centre = in_hole_frame({pp[0], pp[1], pp[2]});
+  return std::hypot(head[1], head[2]) < kPreInsertDist && std::hypot(centre[1], centre[2]) < kPreInsertDist;
+}
+
 std::vector<float> PegInsertionSide::observation() const {
   std::vector<float> o;
   o.reserve(obs_dim());
@@ -105,11 +122,8 @@ std::vector<float> PegInsertionSide::observation() const {
 
 std::map<std::string, bool> PegInsertionSide::evaluate() const {
   const bool grasped = is_grasped(model_.get(), data(), *robot_, peg_, kGraspMaxAngle);
+  const bool pre_inserted = grasped && aligned_with_hole();
   const auto head = in_hole_frame(peg_head_pos());
-  const auto pp = peg_pose();
-  const auto centre = in_hole_frame({pp[0], pp[1], pp[2]});
-  const bool pre_inserted = grasped && std::hypot(head[1], head[2]) < kPreInsertDist &&
-                            std::hypot(centre[1], centre[2]) < kPreInsertDist;
   const double r = size_.hole_radius();
   const bool success = head[0] >= kSuccessDepth && std::fabs(head[1]) <= r && std::fabs(head[2]) <= r;
   return {{"is_grasped", grasped}, {"pre_inserted", pre_inserted}, {"success", success}};

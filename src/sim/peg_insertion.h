@@ -28,7 +28,12 @@ class PegInsertionSide : public MujocoEnv {
   // seed's); impossible sizes -> ig::Error.
   void reset(uint64_t seed, const nlohmann::json& reset_kwargs = nlohmann::json::object()) override;
   std::vector<float> observation() const override;
-  // is_grasped, pre_inserted, success.
+  // Rebuilds the scene for a peg and hole drawn elsewhere, with the box at a
+  // given world pose (xyz + quat wxyz): recorded ManiSkill3 states, whose box
+  // is a kinematic actor with its pose in env_states. The peg and the robot
+  // are left for set_state to place.
+  void build_recorded(const PegSize& size, std::array<double, 2> center, const std::array<double, 7>& box_pose);
+  // is_grasped, pre_inserted (grasped and aligned_with_hole), success.
   std::map<std::string, bool> evaluate() const override;
 
   const PegSize& size() const { return size_; }
@@ -38,6 +43,8 @@ class PegInsertionSide : public MujocoEnv {
   // World pose of the hole frame: x along the hole (into the box), origin
   // on the hole axis at the box's mid-depth.
   std::array<double, 7> hole_pose() const;
+  // The peg's head and centre both within kPreInsertDist of the hole axis.
+  bool aligned_with_hole() const;
   // p expressed in the hole frame.
   std::array<double, 3> in_hole_frame(const std::array<double, 3>& p) const;
 

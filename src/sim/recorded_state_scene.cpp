@@ -7,6 +7,8 @@
 #include "core/error.h"
 #include "data/obs_layout.h"
 #include "sim/grasp_check.h"
+#include "sim/maniskill3_peg_draw.h"
+#include "sim/peg_insertion.h"
 #include "sim/pick_cube.h"
 #include "sim/stack_cube.h"
 
@@ -29,7 +31,8 @@ struct SceneSpec {
 
 const std::vector<SceneSpec>& scenes() {
   static const std::vector<SceneSpec> s = {{"PickCube-v1", "PickCube", {"cube", "goal_site"}},
-                                           {"StackCube-v1", "StackCube", {"cubeA", "cubeB"}}};
+                                           {"StackCube-v1", "StackCube", {"cubeA", "cubeB"}},
+                                           {"PegInsertionSide-v1", "PegInsertionSide", {"peg", "box_with_hole"}}};
   return s;
 }
 
@@ -43,10 +46,6 @@ std::vector<std::string> RecordedStateScene::known_env_ids() {
 
 RecordedStateScene::RecordedStateScene(const std::string& env_id, const TrajectoryLayout& L, const std::string& file)
     : env_id_(env_id), file_(file) {
-  if (env_id == "PegInsertionSide-v1")
-    fail(file, L.group + "/env_states/actors/peg",
-         "PegInsertionSide-v1 draws the peg's and the hole's sizes per episode and records them nowhere (not in "
-         "env_states, not in the JSON): object sizes missing, these states do not fit our scene");
   const SceneSpec* spec = nullptr;
   for (const auto& s : scenes())
     if (s.env_id == env_id) spec = &s;
@@ -62,6 +61,8 @@ RecordedStateScene::RecordedStateScene(const std::string& env_id, const Trajecto
   env_->reset(0);  // a valid scene to overwrite; every placed quantity comes from the file
   if (spec->task == "PickCube") {
     actor_body_["cube"] = static_cast<PickCube&>(*env_).cube_body();
+  } else if (spec->task == "PegInsertionSide") {
+    actor_body_["peg"] = static_cast<PegInsertionSide&>(*env_).peg_body();  // the box is static in the model
   } else {
     actor_body_["cubeA"] = static_cast<StackCube&>(*env_).cube_a();
     actor_body_["cubeB"] = static_cast<StackCube&>(*env_).cube_b();
@@ -76,6 +77,7 @@ void RecordedStateScene::use(const TrajectoryLayout& L) {
   // Columns of each named part, in the reader's concatenation order.
   robot_col_ = -1;
   actor_col_.clear();
+  built_episode_ = -1;
   int64_t col = 0;
   for (size_t i = 0; i < L.state_parts.size(); ++i) {
     const std::string& part = L.state_parts[i];
@@ -103,6 +105,41 @@ void RecordedStateScene::use(const TrajectoryLayout& L) {
     if (!actor_col_.count(a)) fail(file_, L.group + "/env_states/actors/" + a, "missing (" + env_id_ + " records it)");
 }
 
+std::string RecordedStateScene::object_actor() const {
+  if (env_id_ == "PickCube-v1") return "cube";
+  if (env_id_ == "StackCube-v1") return "cubeA";
+  return "peg";
+}
+
+void RecordedStateScene::build_peg_scene(const Episode& ep) {
+  // PegInsertionSide-v1 records the episode seed, not the sizes: redraw them
+  // as ManiSkill3 did (sim/maniskill3_peg_draw.h) and check the draw against
+  // the recorded reset state before anything is measured on it.
+  const std::string where = "traj_" + std::to_string(ep.episode_id);
+  if (ep.episode_seed < 0 || ep.episode_seed > 0xffffffffLL)
+    fail(file_, where + ": episode_seed",
+         std::to_string(ep.episode_seed) + " is not a numpy RandomState seed (0 .. 2^32 - 1)");
+  const ManiSkill3PegDraw d = maniskill3_peg_draw(static_cast<uint32_t>(ep.episode_seed));
+  const float* row0 = ep.env_states.row(0);
+  const double peg_z = row0[actor_col_.at("peg") + 2], box_z = row0[actor_col_.at("box_with_hole") + 2];
+  // metres: the fixture's heights equal the draw to 3e-9 (float32 storage);
+  // another seed's sizes differ by far more (seed 1 vs 0: 0.05 mm in r).
+  constexpr double kTol = 1e-5;
+  if (std::abs(peg_z - d.size.radius) > kTol || std::abs(box_z - d.size.half_length) > kTol)
+    fail(file_, where + "/env_states/actors/peg",
+         "the sizes ManiSkill3 draws from episode_seed " + std::to_string(ep.episode_seed) + " (peg radius " +
+             std::to_string(d.size.radius) + ", half-length " + std::to_string(d.size.half_length) +
+             ") do not fit the recorded reset state (peg at z " + std::to_string(peg_z) + ", box at z " +
+             std::to_string(box_z) + "): not recorded by PegInsertionSide-v1's single-environment reset as of "
+             "ManiSkill3 b67eba7, so the object sizes are unknown");
+  std::array<double, 7> box{};
+  for (int k = 0; k < 7; ++k) box[k] = row0[actor_col_.at("box_with_hole") + k];
+  auto& peg = static_cast<PegInsertionSide&>(*env_);
+  peg.build_recorded(d.size, d.center, box);
+  actor_body_["peg"] = peg.peg_body();
+  built_episode_ = ep.episode_id;
+}
+
 std::string RecordedStateScene::grasp_flag() const {
   return env_id_ == "StackCube-v1" ? "is_cubeA_grasped" : "is_grasped";  // ManiSkill3's evaluate() names
 }
@@ -123,6 +160,7 @@ std::array<double, 7> RecordedStateScene::actor_pose(const std::string& name) co
 void RecordedStateScene::set(const Episode& ep, int64_t t) {
   const std::string where = "traj_" + std::to_string(ep.episode_id) + "/env_states";
   if (t < 0 || t > ep.length()) fail(file_, where, "row " + std::to_string(t) + " out of range");
+  if (env_id_ == "PegInsertionSide-v1" && built_episode_ != ep.episode_id) build_peg_scene(ep);
   row_.assign(ep.env_states.row(t), ep.env_states.row(t) + ep.env_states.dim(1));
   for (float v : row_)
     if (!std::isfinite(v)) fail(file_, where, "row " + std::to_string(t) + " holds a non-finite number");
@@ -166,9 +204,19 @@ void RecordedStateScene::set(const Episode& ep, int64_t t) {
 std::map<std::string, bool> RecordedStateScene::flags() const {
   const mjModel* m = env_->model();
   const mjData* d = env_->data();
-  const std::string object = env_id_ == "PickCube-v1" ? "cube" : "cubeA";
+  if (env_id_ == "PegInsertionSide-v1") {
+    // The grasp with ManiSkill3's default 85 degree rule, as for the cubes:
+    // its 20 degree rule (the v1 reward's) misses the thin peg of episode 2
+    // of the fixture for 93 rows, held by both fingers with 25 N each but
+    // at an angle in our finger geometry (docs/outside-demos.md).
+    // pre_inserted is ManiSkill2's rule (v1 does not evaluate it); success
+    // stays the file's own.
+    const auto& peg = static_cast<const PegInsertionSide&>(*env_);
+    const bool grasped = is_grasped(m, d, env_->robot(), actor_body_.at("peg"), kMs3GraspMaxAngle);
+    return {{"is_grasped", grasped}, {"pre_inserted", grasped && peg.aligned_with_hole()}};
+  }
   std::map<std::string, bool> f = {
-      {grasp_flag(), is_grasped(m, d, env_->robot(), actor_body_.at(object), kMs3GraspMaxAngle)}};
+      {grasp_flag(), is_grasped(m, d, env_->robot(), actor_body_.at(object_actor()), kMs3GraspMaxAngle)}};
   if (env_id_ == "StackCube-v1") {
     const auto A = actor_pose("cubeA"), B = actor_pose("cubeB");
     const double xy = std::hypot(A[0] - B[0], A[1] - B[1]);
@@ -179,7 +227,20 @@ std::map<std::string, bool> RecordedStateScene::flags() const {
 
 double RecordedStateScene::tcp_to_object() const {
   const auto tcp = env_->robot().tcp_pose(env_->data());
-  const auto o = actor_pose(env_id_ == "PickCube-v1" ? "cube" : "cubeA");
+  if (env_id_ == "PegInsertionSide-v1") {  // to the nearest point of the peg's axis
+    const auto& peg = static_cast<const PegInsertionSide&>(*env_);
+    const auto p = actor_pose("peg");
+    const double L = peg.size().half_length;
+    // the peg's x axis in world from its quaternion (w, x, y, z)
+    const double w = p[3], x = p[4], y = p[5], z = p[6];
+    const double ax[3] = {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
+    const double d[3] = {tcp[0] - p[0], tcp[1] - p[1], tcp[2] - p[2]};
+    const double s = std::clamp(d[0] * ax[0] + d[1] * ax[1] + d[2] * ax[2], -L, L);
+    double r2 = 0;
+    for (int k = 0; k < 3; ++k) r2 += (d[k] - s * ax[k]) * (d[k] - s * ax[k]);
+    return std::sqrt(r2);
+  }
+  const auto o = actor_pose(object_actor());
   return std::sqrt((o[0] - tcp[0]) * (o[0] - tcp[0]) + (o[1] - tcp[1]) * (o[1] - tcp[1]) + (o[2] - tcp[2]) * (o[2] - tcp[2]));
 }
 
@@ -220,6 +281,19 @@ std::vector<float> RecordedStateScene::observation() const {
       put_diff(pose[f.name.substr(7, 5)].data(), tcp.data());
     } else if (f.name == "cubeA_to_cubeB_pos") {
       put_diff(pose["cubeB"].data(), pose["cubeA"].data());
+    } else if (f.name == "peg_pose") {
+      put(pose["peg"].data(), 7);
+    } else if (f.name == "peg_half_size" || f.name == "box_hole_pose" || f.name == "box_hole_radius") {
+      const auto& peg = static_cast<const PegInsertionSide&>(*env_);
+      const PegSize& s = peg.size();
+      if (f.name == "peg_half_size") {
+        const double h[3] = {s.half_length, s.radius, s.radius};
+        put(h, 3);
+      } else if (f.name == "box_hole_pose") {
+        put(peg.hole_pose().data(), 7);
+      } else {
+        o.push_back(static_cast<float>(s.hole_radius()));
+      }
     } else {
       fail(file_, "obs", "cannot derive " + env_id_ + "'s '" + f.name + "' from recorded states");
     }
@@ -227,6 +301,8 @@ std::vector<float> RecordedStateScene::observation() const {
   if (static_cast<int64_t>(o.size()) != L.dim()) fail(file_, "obs", "derived observation does not fill " + env_id_ + "'s layout");
   return o;
 }
+
+bool RecordedStateScene::success_in_scene() const { return env_->evaluate().at("success"); }
 
 Array<uint8_t> RecordedStateScene::render(const RenderOptions& opt) { return env_->render(opt); }
 

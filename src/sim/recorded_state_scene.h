@@ -8,10 +8,12 @@
 // observation in the environment's own layout (data/obs_layout.h) and
 // rendered frames (docs/outside-demos.md).
 //
-// Known: PickCube-v1, StackCube-v1 (4 cm cubes, as ours). Refused with one
-// line: an unknown environment, a robot other than the Panda, a missing
-// actor, a Panda base that is not where ours stands, and PegInsertionSide-v1
-// (its peg and hole sizes are drawn per episode and recorded nowhere).
+// Known: PickCube-v1, StackCube-v1 (4 cm cubes, as ours), PegInsertionSide-v1
+// (the peg and hole of each episode redrawn from its episode_seed as
+// ManiSkill3 drew them, sim/maniskill3_peg_draw.h, and checked against the
+// recorded reset poses). Refused with one line: an unknown environment, a
+// robot other than the Panda, a missing actor, a Panda base that is not
+// where ours stands, peg sizes that do not fit the recorded reset.
 #include <array>
 #include <map>
 #include <memory>
@@ -61,11 +63,16 @@ class RecordedStateScene {
   // names), from the recorded joints and poses plus our TCP and contacts.
   std::vector<float> observation() const;
   // grasp_flag() (both fingers in contact with the object, each contact
-  // force within ManiSkill3's 85 degree angle rule), and for StackCube
-  // "is_cubeA_on_cubeB" (ManiSkill3's geometric test on the recorded poses).
+  // force within ManiSkill3's 85 degree angle rule), for
+  // StackCube "is_cubeA_on_cubeB" (ManiSkill3's geometric test on the
+  // recorded poses), for PegInsertionSide "pre_inserted" (ManiSkill2's rule).
   std::map<std::string, bool> flags() const;
   std::string grasp_flag() const;  // "is_grasped" (PickCube), "is_cubeA_grasped" (StackCube)
-  double tcp_to_object() const;  // metres, TCP to the cube (StackCube: cube A)
+  double tcp_to_object() const;  // metres, TCP to the cube (StackCube: cube A; the peg: its axis)
+  // The environment's own success test in our scene (PegInsertionSide: the
+  // peg head in the hole, which checks the redrawn hole offset against the
+  // file's success flags).
+  bool success_in_scene() const;
   Array<uint8_t> render(const RenderOptions& opt);
 
   std::string robot() const { return robot_; }
@@ -82,6 +89,9 @@ class RecordedStateScene {
   std::map<std::string, int> actor_body_;     // actor name -> our body (objects we place)
   std::vector<float> row_;                    // the recorded state now set
   std::array<double, 7> actor_pose(const std::string& name) const;  // recorded xyz + quat wxyz
+  std::string object_actor() const;  // the object grasped: cube, cubeA, peg
+  void build_peg_scene(const Episode& ep);
+  int64_t built_episode_ = -1;  // PegInsertionSide: the episode whose peg and hole the scene holds
 };
 
 }  // namespace ig::sim

@@ -199,12 +199,35 @@ TEST(DemosCli, RenderGroundAndEvalAManiSkill3File) {
   EXPECT_EQ(j["per_concept"].size(), 2u);
 }
 
+// PegInsertionSide-v1 records no sizes: render redraws them from each
+// episode's seed, and ground-eval measures the grasp, pre-insertion and
+// success events derived from the placed states.
+TEST(DemosCli, RenderGroundAndEvalAManiSkill3PegFile) {
+  Workspace ws;
+  const std::string out = ws / "r/peg.h5";
+  fs::create_directories(ws / "r");
+  CliRun r = ws.run("demos render --demos " + kMs3 + "PegInsertionSide-v1_20241130_220352.h5 --out " + out + " --res 32");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("state transfer (PegInsertionSide-v1, robot panda_wristcam)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("both fingers in contact in our scene there: 10/10"), std::string::npos) << r.out;
+  ig::DemoReader back(out);
+  EXPECT_EQ(back.layout(0).obs_dim, 43);
+  EXPECT_EQ(back.layout(0).flags, (std::vector<std::string>{"is_grasped", "pre_inserted", "success"}));
+  const std::string keys = ws / "keys.json";
+  CliRun g = ws.run("ground --demos " + out + " --concepts " + IG_SOURCE_DIR +
+                    "/concepts/PegInsertionSide.json --method awe --out " + keys);
+  ASSERT_EQ(g.code, 0) << g.err;
+  CliRun e = ws.run("ground-eval --json --keys " + keys + " --demos " + out);
+  ASSERT_EQ(e.code, 0) << e.err;
+  const nlohmann::json j = nlohmann::json::parse(e.out);
+  EXPECT_EQ(j["per_concept"].size(), 3u);  // grasp, pre-inserted, success
+  EXPECT_EQ(j["unscored_concepts"].size(), 2u);
+}
+
 TEST(DemosCli, RenderRefusesWhatDoesNotFitAndWritesNothing) {
   Workspace ws;
   const std::string out = " --out " + ws / "o/x.h5";
   fs::create_directories(ws / "o");
-  expect_one_line_error(ws.run("demos render --demos " + kMs3 + "PegInsertionSide-v1_20241130_220352.h5" + out),
-                        "object sizes missing");
   expect_one_line_error(ws.run("demos render --demos " + kMs3 + "ridgebackur10e_PickCube-v1_20241206_124916.h5" + out),
                         "robot 'ridgebackur10e' is not the Panda");
   expect_one_line_error(ws.run("demos render --demos " + kShared + "/fixtures/real-demos/edge_cases/"
