@@ -18,8 +18,8 @@
 #include "data/demo_summary.h"
 #include "data/h5_io.h"
 #include "data/h5_lock.h"
-#include "sim/expert.h"
-#include "sim/demo_generation.h"
+#include "sim/experts/expert.h"
+#include "sim/recording/demo_generation.h"
 
 namespace fs = std::filesystem;
 

@@ -46,7 +46,7 @@
 #include "ground/grounding_metrics.h"
 #include "ground/loss_infoboost.h"
 #include "ground/ksl_trainer.h"
-#include "sim/demo_generation.h"
+#include "sim/recording/demo_generation.h"
 #include "vlm/synthetic_vlm.h"
 
 namespace fs = std::filesystem;

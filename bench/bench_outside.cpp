@@ -1,7 +1,7 @@
 // Grounding on outside demos (issue 10): the real ManiSkill3 recordings in
 // tests/fixtures/maniskill3/ (PickCube-v1, StackCube-v1, PegInsertionSide-v1;
 // 10 motion-planner demos each) placed state by state into our scenes
-// (sim/recorded_state_scene.h), and every method measured against the
+// (sim/recording/recorded_state_scene.h), and every method measured against the
 // state-derived truth: the bundled spec's concepts that have an
 // outside_event (grasp and success / cube A on cube B / grasp, pre-inserted
 // and success; an episode in which one never happens is skipped), scored by the
@@ -26,7 +26,7 @@
 #include "ground/baselines.h"
 #include "ground/grounding_metrics.h"
 #include "ground/ksl_trainer.h"
-#include "sim/recorded_state_scene.h"
+#include "sim/recording/recorded_state_scene.h"
 #include "vlm/synthetic_vlm.h"
 
 using namespace ig;

@@ -24,7 +24,7 @@
 #include "policy/data_parallel.h"
 #include "policy/policy_network.h"
 #include "policy/policy_trainer.h"
-#include "sim/splits.h"
+#include "sim/world/splits.h"
 
 namespace {
 

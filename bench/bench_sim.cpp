@@ -17,9 +17,9 @@
 
 #include <mujoco/mujoco.h>
 
-#include "sim/expert.h"
-#include "sim/pick_cube.h"
-#include "sim/stack_cube.h"
+#include "sim/experts/expert.h"
+#include "sim/tasks/pick_cube.h"
+#include "sim/tasks/stack_cube.h"
 
 namespace {
 

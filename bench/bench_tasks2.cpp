@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "core/runtime.h"
-#include "sim/expert.h"
-#include "sim/splits.h"
+#include "sim/experts/expert.h"
+#include "sim/world/splits.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include "captions/caption_thresholds.h"
 #include "captions/fact_rules.h"
 #include "captions/task_facts.h"
-#include "sim/peg_insertion.h"
+#include "sim/tasks/peg_insertion.h"
 
 namespace ig::captions {
 
@@ -31,7 +31,7 @@ Vec in_hole_frame(const FrameState& s, int64_t t, const Vec& p) {
   return rotate(inv, {p[0] - o[0], p[1] - o[1], p[2] - o[2]});
 }
 
-// The box is as deep as the peg is long (2L, sim/peg_geometry.h), so the
+// The box is as deep as the peg is long (2L, sim/tasks/peg_geometry.h), so the
 // entrance is at x = -L in the hole frame. measure = how far the head is
 // past the entrance (negative: still outside).
 Fact hole_fact(const FrameState& s, int64_t t, const Vec& head, const Vec& centre, double L) {

@@ -3,7 +3,7 @@
 #include "captions/caption_thresholds.h"
 #include "captions/fact_rules.h"
 #include "captions/task_facts.h"
-#include "sim/pick_cube.h"
+#include "sim/tasks/pick_cube.h"
 
 namespace ig::captions {
 

@@ -1,7 +1,7 @@
 #include "captions/scene_objects.h"
 
 #include "core/error.h"
-#include "sim/episode_faucet.h"
+#include "sim/tasks/episode_faucet.h"
 
 namespace ig::captions {
 
@@ -22,7 +22,7 @@ std::vector<std::string> handle_nouns(const std::string& family) {
 SceneObject faucet_handle(const Episode& ep, const std::string& where) {
   const auto& m = sim::faucet_model_of_reset(ep.reset_kwargs, static_cast<uint64_t>(ep.episode_seed),
                                              where + ": episode " + std::to_string(ep.episode_id) + ": reset_kwargs");
-  // sim/faucet_models.cpp: blue handles for training models, orange for zero-shot.
+  // sim/tasks/faucet_models.cpp: blue handles for training models, orange for zero-shot.
   const std::string colour = m.zero_shot ? "orange" : "blue";
   SceneObject o{"handle", {}};
   for (const auto& n : handle_nouns(m.family)) o.names.push_back(colour + " " + n);

@@ -4,7 +4,7 @@
 
 #include "captions/fact_rules.h"
 #include "captions/task_facts.h"
-#include "sim/stack_cube.h"
+#include "sim/tasks/stack_cube.h"
 
 namespace ig::captions {
 
@@ -12,7 +12,7 @@ namespace {
 
 using sim::StackCube;
 
-// on: the task's own test (sim/stack_cube.cpp: A within kXyThresh of B
+// on: the task's own test (sim/tasks/stack_cube.cpp: A within kXyThresh of B
 // horizontally and one cube height above it, within kZThresh); over:
 // horizontally there but higher; apart otherwise. measure = the
 // horizontal distance.

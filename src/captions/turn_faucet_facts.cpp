@@ -10,7 +10,7 @@ namespace {
 
 // target_angle_diff (target - start, fixed per episode) and angle_dist
 // (target - now) give the angle turned so far; fully = past the target,
-// the task's success test (sim/turn_faucet.cpp). measure = radians turned.
+// the task's success test (sim/tasks/turn_faucet.cpp). measure = radians turned.
 Fact turn_fact(const FrameState& s, int64_t t) {
   const double to_target = s.value("target_angle_diff", t), left = s.value("angle_dist", t);
   const double turned = to_target - left;

@@ -1,10 +1,10 @@
 // `infoground demos generate`: scripted-expert demonstrations into one demo
-// file (src/sim/demo_generation.h, docs/format-demos.md).
+// file (src/sim/recording/demo_generation.h, docs/format-demos.md).
 #include <cstdio>
 
 #include "cli/command.h"
 #include "cli/command_group.h"
-#include "sim/demo_generation.h"
+#include "sim/recording/demo_generation.h"
 
 namespace {
 

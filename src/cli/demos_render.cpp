@@ -3,7 +3,7 @@
 // and write a copy with rendered frames, a state observation in the
 // environment's own layout and the state-derived flags (first grasp by our
 // contacts, cube A on cube B, success from the file), so any VLM can score
-// the demos and ground-eval can measure on them (src/sim/recorded_state_scene.h,
+// the demos and ground-eval can measure on them (src/sim/recording/recorded_state_scene.h,
 // docs/outside-demos.md). Prints how well the states transfer.
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "data/demo_file.h"
-#include "sim/recorded_state_scene.h"
+#include "sim/recording/recorded_state_scene.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // `infoground demos replay FILE`: re-simulate stored episodes from their
 // initial state and report how far the observations drift; optionally write
-// a copy with re-rendered frames (src/sim/replay.h).
+// a copy with re-rendered frames (src/sim/recording/replay.h).
 #include <cstdio>
 #include <optional>
 
@@ -11,7 +11,7 @@
 #include "data/dataset_name.h"
 #include "core/progress.h"
 #include "data/demo_file.h"
-#include "sim/replay.h"
+#include "sim/recording/replay.h"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "eval/policy_results.h"
 #include "eval/rollout.h"
 #include "policy/checkpoint.h"
-#include "sim/splits.h"
+#include "sim/world/splits.h"
 
 namespace {
 
@@ -25,7 +25,7 @@ struct EvalArgs {
 
 // policy.md: seen = the training configurations (their reset seeds and
 // kwargs, recorded in the model); unseen and zero-shot = the named splits
-// (sim/splits.h) at the paper's sizes: 100 unseen (400 for peg), and for
+// (sim/world/splits.h) at the paper's sizes: 100 unseen (400 for peg), and for
 // TurnFaucet 4 held-out models x 100 zero-shot.
 std::vector<ig::sim::ResetConfig> split_configs(const nlohmann::json& meta, const std::string& task,
                                                 const std::string& split, int64_t episodes, const std::string& dir) {

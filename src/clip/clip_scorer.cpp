@@ -10,8 +10,8 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/runtime.h"
-#include "sim/env.h"
-#include "sim/replay.h"
+#include "sim/world/env.h"
+#include "sim/recording/replay.h"
 
 namespace ig::clip {
 

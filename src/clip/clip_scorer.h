@@ -3,7 +3,7 @@
 // and a concept spec (docs/clip.md, docs/format-scores.md).
 //   image embeddings psi(I_t) for every frame: stored frames
 //     (DemoReader::read_frames), or frames re-rendered by replay
-//     (sim/replay.h) when the file stores none;
+//     (sim/recording/replay.h) when the file stores none;
 //   text embeddings psi(mu_km) for every paraphrase;
 //   f[i,k,m,t] = <psi(I_t)/|psi(I_t)|, psi(mu_km)/|psi(mu_km)|>.
 // Frames are embedded in batches with LibTorch's intra-op threads.

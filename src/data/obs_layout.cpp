@@ -20,7 +20,7 @@ ObsLayout make(const std::string& env_id, const std::string& source,
 // ManiSkill2 (mani_skill2/envs/pick_and_place/*.py, agent: qpos, qvel,
 // base_pose) and ManiSkill3 (mani_skill/envs/tasks/tabletop/*.py, agent:
 // qpos, qvel; then _get_obs_extra in dict order). Our tasks write the v0
-// layouts (sim/pick_cube.cpp, ...; docs/sim.md, docs/tasks-peg-faucet.md).
+// layouts (sim/tasks/pick_cube.cpp, ...; docs/sim.md, docs/tasks-peg-faucet.md).
 const std::vector<ObsLayout>& table() {
   static const std::vector<ObsLayout> t = {
       make("PickCube-v0", "ManiSkill2 / infoground",

@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "eval/subtasks.h"
 #include "policy/data_parallel.h"
-#include "sim/env.h"
+#include "sim/world/env.h"
 
 namespace ig::eval {
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "policy/policy_network.h"
-#include "sim/splits.h"
+#include "sim/world/splits.h"
 
 namespace ig::eval {
 

@@ -8,7 +8,7 @@
 #include "core/seeded_random.h"
 #include "data/demo_file.h"
 #include "ground/keys_file.h"
-#include "sim/faucet_models.h"
+#include "sim/tasks/faucet_models.h"
 
 namespace ig::policy {
 
@@ -34,7 +34,7 @@ std::vector<int64_t> choose_demos(int64_t total, int64_t num, uint64_t seed, con
 namespace {
 
 // TurnFaucet episodes are balanced over faucet models: the model is named
-// in reset_kwargs, or else follows from the seed (sim/faucet_models.h).
+// in reset_kwargs, or else follows from the seed (sim/tasks/faucet_models.h).
 std::string faucet_group(const nlohmann::json& episode) {
   const auto& kw = episode.value("reset_kwargs", nlohmann::json::object());
   if (kw.contains("model_id") && kw["model_id"].is_string()) return kw["model_id"].get<std::string>();

@@ -3,7 +3,7 @@
 #include <cstring>
 
 #include "core/error.h"
-#include "sim/replay.h"
+#include "sim/recording/replay.h"
 
 namespace ig::report {
 

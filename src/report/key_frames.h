@@ -1,7 +1,7 @@
 #pragma once
 // The rendered frames the montages show: read from the demo file when it
 // stores frames, otherwise rendered by replaying the episode in the
-// simulator (sim/replay.h). Either way one source per report, chosen up
+// simulator (sim/recording/replay.h). Either way one source per report, chosen up
 // front, so a file without a usable frame source fails before anything is
 // written.
 #include <cstdint>
@@ -11,7 +11,7 @@
 
 #include "data/array.h"
 #include "data/demo_file.h"
-#include "sim/env.h"
+#include "sim/world/env.h"
 
 namespace ig::report {
 

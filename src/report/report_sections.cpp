@@ -7,7 +7,7 @@
 
 #include "report/data_uri.h"
 #include "report/report_charts.h"
-#include "sim/png_file.h"
+#include "sim/rendering/png_file.h"
 
 namespace ig::report {
 

@@ -11,7 +11,7 @@
 #include "../support/temp_dir.h"
 #include "captions/episode_captioner.h"
 #include "data/demo_file.h"
-#include "sim/demo_generation.h"
+#include "sim/recording/demo_generation.h"
 
 namespace ig::test {
 

@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "fixtures.h"
-#include "sim/demo_generation.h"
+#include "sim/recording/demo_generation.h"
 
 namespace ig::clip {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "ground/baselines.h"
 #include "ground/keys_file.h"
-#include "sim/demo_generation.h"
+#include "sim/recording/demo_generation.h"
 
 namespace ig::test {
 

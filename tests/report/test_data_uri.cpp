@@ -8,7 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "report/data_uri.h"
-#include "sim/png_file.h"
+#include "sim/rendering/png_file.h"
 
 TEST(DataUri, Rfc4648Vectors) {
   using ig::report::base64;

@@ -6,8 +6,8 @@
 #include <random>
 
 #include "core/error.h"
-#include "sim/pd_joint_delta_pos.h"
-#include "sim/pick_cube.h"
+#include "sim/robot/pd_joint_delta_pos.h"
+#include "sim/tasks/pick_cube.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// demos generate's engine (src/sim/demo_generation.h): option checks, the
+// demos generate's engine (src/sim/recording/demo_generation.h): option checks, the
 // seed schedule, determinism across worker counts, stored statistics.
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 
 #include "core/error.h"
 #include "data/demo_file.h"
-#include "sim/demo_generation.h"
-#include "sim/expert.h"
+#include "sim/recording/demo_generation.h"
+#include "sim/experts/expert.h"
 #include "../support/error_of.h"
 #include "../support/temp_dir.h"
 

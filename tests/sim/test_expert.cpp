@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "sim/expert.h"
+#include "sim/experts/expert.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "core/error.h"
-#include "sim/faucet_models.h"
-#include "sim/mujoco_model.h"
+#include "sim/tasks/faucet_models.h"
+#include "sim/world/mujoco_model.h"
 
 using namespace ig::sim;
 

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "sim/expert.h"
-#include "sim/grasp_check.h"
-#include "sim/pick_cube.h"
+#include "sim/experts/expert.h"
+#include "sim/robot/grasp_check.h"
+#include "sim/tasks/pick_cube.h"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "sim/mujoco_env.h"
-#include "sim/panda_mjcf.h"
-#include "sim/pick_cube.h"
+#include "sim/world/mujoco_env.h"
+#include "sim/robot/panda_mjcf.h"
+#include "sim/tasks/pick_cube.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "core/error.h"
-#include "sim/mujoco_model.h"
-#include "sim/peg_geometry.h"
+#include "sim/world/mujoco_model.h"
+#include "sim/tasks/peg_geometry.h"
 
 using namespace ig::sim;
 

@@ -8,9 +8,9 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "sim/expert.h"
-#include "sim/png_file.h"
-#include "sim/peg_insertion.h"
+#include "sim/experts/expert.h"
+#include "sim/rendering/png_file.h"
+#include "sim/tasks/peg_insertion.h"
 
 using namespace ig::sim;
 

@@ -15,9 +15,9 @@
 #include "core/json_file.h"
 #include "data/demo_file.h"
 #include "data/obs_layout.h"
-#include "sim/maniskill3_peg_draw.h"
-#include "sim/numpy_random_state.h"
-#include "sim/recorded_state_scene.h"
+#include "sim/recording/maniskill3_peg_draw.h"
+#include "sim/recording/numpy_random_state.h"
+#include "sim/recording/recorded_state_scene.h"
 #include "../support/error_of.h"
 
 namespace {

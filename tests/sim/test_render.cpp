@@ -7,9 +7,9 @@
 #include <thread>
 
 #include "core/error.h"
-#include "sim/env.h"
-#include "sim/pick_cube.h"
-#include "sim/png_file.h"
+#include "sim/world/env.h"
+#include "sim/tasks/pick_cube.h"
+#include "sim/rendering/png_file.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// replay_episode (src/sim/replay.h): a stored episode replayed from
+// replay_episode (src/sim/recording/replay.h): a stored episode replayed from
 // env_states[0] reproduces its observations; frames can be re-rendered.
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 
 #include "core/error.h"
 #include "data/demo_file.h"
-#include "sim/expert.h"
-#include "sim/replay.h"
+#include "sim/experts/expert.h"
+#include "sim/recording/replay.h"
 
 namespace fs = std::filesystem;
 

@@ -8,12 +8,12 @@
 #include <set>
 
 #include "core/error.h"
-#include "sim/faucet_models.h"
-#include "sim/peg_geometry.h"
-#include "sim/splits.h"
+#include "sim/tasks/faucet_models.h"
+#include "sim/tasks/peg_geometry.h"
+#include "sim/world/splits.h"
 #include "core/progress.h"
 #include "data/demo_file.h"
-#include "sim/demo_generation.h"
+#include "sim/recording/demo_generation.h"
 #include "../support/error_of.h"
 
 using namespace ig::sim;

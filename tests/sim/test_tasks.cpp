@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "sim/pick_cube.h"
-#include "sim/stack_cube.h"
+#include "sim/tasks/pick_cube.h"
+#include "sim/tasks/stack_cube.h"
 
 namespace {
 
