@@ -70,6 +70,7 @@ LoadedClip load_clip(const std::string& path, const std::string& vocab) {
   out.model = ClipModel(cfg);
   out.model->load(sd, where);
   out.format = format;
+  out.metadata = overrides;
   if (format == "huggingface") {
     out.tokenizer = BpeTokenizer::from_hf_files((fs::path(path) / "vocab.json").string(),
                                                 (fs::path(path) / "merges.txt").string());

@@ -19,6 +19,10 @@ struct LoadedClip {
   BpeTokenizer tokenizer;
   std::string format;       // "safetensors", "torchscript", "huggingface"
   std::string weights_id;   // content hash of the weights file (cache key)
+  // The file's own key/value strings (safetensors __metadata__, the
+  // archive's clip_config.json, config.json's overrides), e.g. the
+  // "camera" a model trained by `clip train` saw.
+  std::map<std::string, std::string> metadata;
 };
 
 // Where the OpenAI vocabulary is looked for when the checkpoint has none

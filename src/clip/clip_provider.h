@@ -16,7 +16,10 @@ struct ClipScorerOptions {
   int stride = 1;             // embed every s-th frame (>= 1)
   std::string cache_dir;      // "" = no cache
   int render_size = 0;        // replayed frames' side in pixels (0: the model's input resolution)
-  std::string camera = "base_camera";
+  // Camera of the frames: "" = the one the weights were trained on (their
+  // metadata's "camera", written by `clip train`), else the file's first
+  // stored camera, else base_camera (clip_frames.h).
+  std::string camera;
   // Called after trajectory i is finished (and cached); tests throw from it
   // to simulate an interrupted run.
   std::function<void(int64_t i)> on_trajectory_done;

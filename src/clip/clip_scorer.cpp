@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "clip/clip_frames.h"
 #include "clip/clip_preprocess.h"
 #include "clip/safetensors_file.h"
 #include "core/atomic_file.h"
@@ -116,19 +117,11 @@ Scores ClipScorer::compute(const DemoReader& demos, const ConceptSpec& spec) {
   const torch::Tensor text_emb = embed_texts(texts);  // [K*M, D]
   const int64_t D = text_emb.size(1);
 
-  // Frames: stored, else replayed; neither -> one clear error up front.
-  std::unique_ptr<sim::Env> env;
-  if (!demos.has_frames()) {
-    try {
-      env = sim::make_env(demos.task());
-    } catch (const Error& e) {
-      fail(demos.path(), "frames",
-           "the file stores no frames and cannot be replayed to render them (" + std::string(e.what()) + ")");
-    }
-  }
-  sim::RenderOptions ropt;
-  ropt.width = ropt.height = opt_.render_size > 0 ? opt_.render_size : static_cast<int>(R);
-  ropt.camera = opt_.camera;
+  // Frames: stored, else replayed, from the camera the model was trained
+  // on when it names one; neither -> one clear error up front.
+  std::string camera = opt_.camera;
+  if (camera.empty() && clip_.metadata.count("camera")) camera = clip_.metadata.at("camera");
+  const EpisodeFrames source(demos, camera, opt_.render_size > 0 ? opt_.render_size : static_cast<int>(R));
 
   std::string demos_id;
   if (!opt_.cache_dir.empty()) {
@@ -147,7 +140,7 @@ Scores ClipScorer::compute(const DemoReader& demos, const ConceptSpec& spec) {
         {"weights", clip_.weights_id},       {"demos", demos_id},
         {"episode_id", std::to_string(ep.episode_id)}, {"stride", std::to_string(opt_.stride)},
         {"frames", std::to_string(n)},        {"resolution", std::to_string(R)},
-        {"render", demos.has_frames() ? "stored" : opt_.camera + "@" + std::to_string(ropt.width)}};
+        {"render", source.source()}};
     const std::string cache_file =
         opt_.cache_dir.empty() ? "" : (fs::path(opt_.cache_dir) / ("traj_" + std::to_string(i) + ".safetensors")).string();
     if (!cache_file.empty() && fs::exists(cache_file)) {
@@ -164,19 +157,7 @@ Scores ClipScorer::compute(const DemoReader& demos, const ConceptSpec& spec) {
         // A damaged cache entry is recomputed and overwritten.
       }
     }
-    Array<uint8_t> frames;
-    if (demos.has_frames()) {
-      frames = demos.read_frames(i);
-    } else {
-      try {
-        frames = sim::replay_episode(*env, ep, &ropt).episode.frames;
-      } catch (const Error& e) {
-        fail(demos.path(), "traj_" + std::to_string(i),
-             "the file stores no frames and replaying it to render them failed: " + std::string(e.what()));
-      }
-    }
-    if (frames.ndim() != 4 || frames.dim(0) != n || frames.dim(3) != 3)
-      fail(demos.path(), "traj_" + std::to_string(i) + " frames", "expected [" + std::to_string(n) + ", H, W, 3]");
+    const Array<uint8_t> frames = source.read(i);
     const auto idx = strided_frames(n, opt_.stride);
     image_emb[i] = interpolate_rows(embed_images(frames, idx), idx, n);
     ++stats_.trajectories_computed;

@@ -10,6 +10,15 @@ namespace ig::sim {
 CameraSpec base_camera() { return {"base_camera", {0.3, 0.0, 0.6}, {-0.1, 0.0, 0.1}, 90.0}; }
 CameraSpec side_camera() { return {"side_camera", {1.0, 1.0, 0.8}, {0.0, 0.0, 0.35}, 57.3}; }
 
+CameraSpec workspace_camera(const std::string& task) {
+  if (task == "PegInsertionSide")  // peg y in [-0.3, 0], box y in [0.2, 0.4]: a wider view from the front
+    return {"workspace_camera", {0.45, 0.05, 0.42}, {0.0, 0.05, 0.04}, 62.0};
+  if (task == "TurnFaucet")  // faucet at (0.1 +- 0.05, +- 0.05), handles up to ~0.3 m high
+    return {"workspace_camera", {0.42, -0.28, 0.40}, {0.08, 0.0, 0.12}, 48.0};
+  // PickCube, StackCube: cubes in +-0.1 m, the goal up to ~0.3 m above
+  return {"workspace_camera", {0.30, 0.22, 0.36}, {-0.02, 0.0, 0.09}, 48.0};
+}
+
 std::string camera_xml(const CameraSpec& c) {
   // MuJoCo cameras look along their -z axis with +y up: x = forward x up.
   double f[3] = {c.target[0] - c.eye[0], c.target[1] - c.eye[1], c.target[2] - c.eye[2]};
@@ -67,6 +76,7 @@ std::string scene_xml(const std::string& model_name, const std::string& task_bod
     << " <geom name=\"table\" type=\"plane\" size=\"2 2 0.1\" material=\"table\" contype=\"1\" conaffinity=\"1\"/>\n"
     << " " << camera_xml(base_camera()) << "\n"
     << " " << camera_xml(side_camera()) << "\n"
+    << " " << camera_xml(workspace_camera(model_name)) << "\n"
     << panda::body_xml() << task_bodies << "</worldbody>\n"
     << "<actuator>\n"
     << panda::actuator_xml() << "</actuator>\n"

@@ -19,6 +19,13 @@ struct CameraSpec {
 // (1.0, 1.0, 0.8) at (0, 0, 0.35).
 CameraSpec base_camera();
 CameraSpec side_camera();
+// Ours, for learning from pixels (issue 13, docs/clip.md "Training"):
+// "workspace_camera" frames where the task happens -- the cubes' sampling
+// square and the air above it (PickCube, StackCube), the peg's and the
+// box's regions (PegInsertionSide), the faucet (TurnFaucet) -- so that at
+// 64 px a 4 cm cube is ~7 px wide (base_camera: ~2.5, side_camera: ~1.5).
+// Every scene has it; unknown task names get the PickCube framing.
+CameraSpec workspace_camera(const std::string& task);
 
 // A <camera> element looking from eye at target (world z up).
 std::string camera_xml(const CameraSpec& cam);

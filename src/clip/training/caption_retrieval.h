@@ -1,0 +1,36 @@
+#pragma once
+// Caption retrieval on held-out demos (`infoground clip eval`): every
+// `every`-th frame of every episode (and the last) is embedded as the
+// scorer embeds it (same camera, preprocessing and batching) and its
+// caption (seed `seed`) as a text; text->image asks, for each caption,
+// where its own frame ranks among all frames of the pool, image->text the
+// converse. Top-k counts a hit when the own item is among the k most
+// similar. Because neighbouring frames of one episode often have the very
+// same facts (and look alike), a second, looser figure counts a hit when
+// any of the top k has the same facts as the query (`facts_top*`).
+// One pool per demo file (task) and one over all of them.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ig::clip {
+
+struct RetrievalOptions {
+  std::string weights, vocab;
+  std::vector<std::string> demos;
+  int64_t every = 5;
+  uint64_t seed = 12345;
+  int batch = 64;
+};
+
+struct RetrievalScores {
+  std::string pool;  // task name, or "all"
+  int64_t pairs = 0;
+  double t2i_top1 = 0, t2i_top5 = 0, i2t_top1 = 0, i2t_top5 = 0;                  // exact pair
+  double t2i_facts_top1 = 0, t2i_facts_top5 = 0, i2t_facts_top1 = 0, i2t_facts_top5 = 0;  // same facts
+  double chance_top1 = 0;  // 1 / pairs
+};
+
+std::vector<RetrievalScores> evaluate_retrieval(const RetrievalOptions& opt);
+
+}  // namespace ig::clip
