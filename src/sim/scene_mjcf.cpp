@@ -12,10 +12,12 @@ CameraSpec side_camera() { return {"side_camera", {1.0, 1.0, 0.8}, {0.0, 0.0, 0.
 
 CameraSpec workspace_camera(const std::string& task) {
   if (task == "PegInsertionSide")  // peg y in [-0.3, 0], box y in [0.2, 0.4]: a wider view from the front
-    return {"workspace_camera", {0.45, 0.05, 0.42}, {0.0, 0.05, 0.04}, 62.0};
+    return {"workspace_camera", {0.55, 0.05, 0.45}, {0.0, 0.05, 0.04}, 68.0};
   if (task == "TurnFaucet")  // faucet at (0.1 +- 0.05, +- 0.05), handles up to ~0.3 m high
     return {"workspace_camera", {0.42, -0.28, 0.40}, {0.08, 0.0, 0.12}, 48.0};
-  // PickCube, StackCube: cubes in +-0.1 m, the goal up to ~0.3 m above
+  if (task == "PickCube")  // cube in +-0.1 m, the goal (and the lifted cube) up to ~0.5 m above the table
+    return {"workspace_camera", {0.42, 0.28, 0.42}, {-0.02, 0.0, 0.16}, 52.0};
+  // StackCube (and others): cubes in +-0.1 m, stacked a few cm up
   return {"workspace_camera", {0.30, 0.22, 0.36}, {-0.02, 0.0, 0.09}, 48.0};
 }
 

@@ -23,7 +23,8 @@ CameraSpec side_camera();
 // "workspace_camera" frames where the task happens -- the cubes' sampling
 // square and the air above it (PickCube, StackCube), the peg's and the
 // box's regions (PegInsertionSide), the faucet (TurnFaucet) -- so that at
-// 64 px a 4 cm cube is ~7 px wide (base_camera: ~2.5, side_camera: ~1.5).
+// 64 px a 4 cm cube is ~5 px wide in PickCube (whose goal may be 0.5 m up)
+// and ~7 in StackCube (base_camera: ~2.5, side_camera: ~1.5).
 // Every scene has it; unknown task names get the PickCube framing.
 CameraSpec workspace_camera(const std::string& task);
 

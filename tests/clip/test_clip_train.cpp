@@ -170,13 +170,18 @@ TEST(ClipTrain, BadInputIsOneClearErrorAndWritesNothing) {
   EXPECT_NE(err.find("--image-size"), std::string::npos) << err;
   EXPECT_NE(err.find("multiple of the ViT patch size 8"), std::string::npos) << err;
 
-  // No frames and nothing to replay them with (the toy states are not the simulator's).
+  // No frames, and a task our simulator cannot replay to render them.
   o = options(dir / "m.safetensors");
-  toy::write_toy_demos(dir / "bare.h5", 1);
+  {
+    nlohmann::json info = toy::env_info();
+    info["env_id"] = "LiftCube-v0";
+    DemoWriter w(dir / "bare.h5", info);
+    w.append(toy::toy_episode(0).ep);
+    w.commit();
+  }
   o.demos = {dir / "bare.h5"};
   err = test::error_of([&] { train_clip(o); });
-  EXPECT_NE(err.find("bare.h5"), std::string::npos) << err;
-  EXPECT_NE(err.find("frames"), std::string::npos) << err;
+  EXPECT_NE(err.find("bare.h5: frames: the file stores no frames and cannot be replayed"), std::string::npos) << err;
 
   // Frames stored from the camera, but a task the caption generator does not know.
   {
@@ -192,7 +197,7 @@ TEST(ClipTrain, BadInputIsOneClearErrorAndWritesNothing) {
   o.demos = {dir / "lift.h5"};
   err = test::error_of([&] { train_clip(o); });
   EXPECT_NE(err.find("lift.h5"), std::string::npos) << err;
-  EXPECT_NE(err.find("LiftCube"), std::string::npos) << err;
+  EXPECT_NE(err.find("env_info.env_id: no caption generator for task 'LiftCube'"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "m.safetensors"));
   EXPECT_FALSE(fs::exists(checkpoint_dir_for(dir / "m.safetensors")));
 }
