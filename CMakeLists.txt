@@ -84,7 +84,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 ig_stage(concepts DEPS ig_core PkgConfig::HTTPLIB)
 target_include_directories(ig_concepts SYSTEM PUBLIC ${HTTPLIB_INCLUDE})
 ig_stage(vlm    DEPS ig_data ig_concepts)
-ig_stage(clip   TORCH DEPS ig_vlm ig_sim PNG::PNG ZLIB::ZLIB ${PCRE2_LIB})
+ig_stage(clip   TORCH DEPS ig_vlm ig_sim ig_captions PNG::PNG ZLIB::ZLIB ${PCRE2_LIB})
 ig_stage(ground TORCH DEPS ig_vlm)
 find_package(OpenMP REQUIRED)  # policy: each data-parallel worker sets its own OpenMP thread count
 ig_stage(policy TORCH DEPS ig_ground ig_sim ZLIB::ZLIB OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})

@@ -96,7 +96,7 @@ TEST(ClipTrain, WrittenFileLoadsAndEmbedsLikeTheModelInMemory) {
   ClipModel m = make_training_model(tiny());
   m->eval();
   export_clip_safetensors(dir / "m.safetensors", *m, {{"camera", "workspace_camera"}});
-  const LoadedClip loaded = load_clip(dir / "m.safetensors");
+  LoadedClip loaded = load_clip(dir / "m.safetensors");
   EXPECT_EQ(loaded.model->cfg.describe(), m->cfg.describe());
   EXPECT_EQ(loaded.metadata.at("camera"), "workspace_camera");
   torch::NoGradGuard no_grad;
