@@ -1,7 +1,7 @@
 #pragma once
 // Tables that make the tokenizer's text cleaning behave as CPython's does,
-// generated from CPython's own data (unicode_tables.cpp says which
-// version): html.unescape's named references, str.lower(), str.isspace().
+// generated from CPython's own data by scripts/gen_unicode_tables.py
+// (unicode_tables.cpp says which version): html.unescape's named references, str.lower(), str.isspace().
 #include <map>
 #include <string>
 #include <unordered_map>
