@@ -92,7 +92,7 @@ for h in "${HARNESSES[@]}"; do
   # -timeout: an input taking over 10 s is a hang finding; -rss_limit_mb: a
   # memory blow-up is one too.
   set +e
-  ASAN_OPTIONS=detect_leaks=1 OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 nice "$exe" -max_total_time="$SECONDS_EACH" \
+  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$ROOT/scripts/lsan.supp OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 nice "$exe" -max_total_time="$SECONDS_EACH" \
     -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$FIND/$h/" \
     "$CORPUS/$h" > "$log" 2>&1
   set -e

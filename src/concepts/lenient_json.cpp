@@ -8,6 +8,13 @@
 namespace ig {
 namespace {
 
+// JSON text of j; bytes that are not UTF-8 (a model's reply can hold any)
+// become U+FFFD instead of nlohmann's type_error 316 escaping the parser.
+template <class Json>
+std::string dump_lenient(const Json& j) {
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 // A line that starts like a numbered member: `"Step 1":`, `'2':`, `3:`,
 // `Step 4 :`. Used to find JSON whose outer braces the model left out.
 bool is_key_like_line(const std::string& line) {
@@ -50,7 +57,7 @@ std::string numbered_list_as_json(const std::string& s) {
     }
     pos = eol + 1;
   }
-  return out.empty() ? "" : out.dump();
+  return out.empty() ? "" : dump_lenient(out);
 }
 
 bool looks_like_json(const std::string& s) {
@@ -302,7 +309,7 @@ class Repairer {
         raw += (raw.empty() ? "" : " ") + peek().text;
         ++p_;
       }
-      key = nlohmann::json(raw).dump();
+      key = dump_lenient(nlohmann::json(raw));
     }
     ++p_;  // the ':'
     return key;
@@ -396,7 +403,7 @@ class Repairer {
             break;
           }
         }
-        out_ += nlohmann::json(raw).dump();
+        out_ += dump_lenient(nlohmann::json(raw));
         return;
       }
       case Tok::Colon: ++p_; value(); return;  // a stray ':' (`[: "x"]`, `"1":: "x"`): skip it

@@ -9,7 +9,7 @@ json read_json(const std::string& path) {
   const std::string text = read_text(path);
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers past double's range (out_of_range 406)
     fail(path, "", std::string("not valid JSON (") + e.what() + ")");
   }
 }

@@ -261,3 +261,14 @@ TEST(LenientJson, UnescapedInnerDoubleQuotes) {
   const std::string valid = R"({"a": "x, \"y\": z", "b": ["}", "]", ":", ","], "c": "it's"})";
   EXPECT_EQ(parse_lenient_json(valid), ojson::parse(valid));
 }
+
+// Found by fuzz_llm_reply: a numbered-list reply with bytes that are not
+// UTF-8 made nlohmann's dump() throw type_error 316 out of the parser. The
+// bad bytes become U+FFFD; the steps are still read.
+TEST(LenientJson, InvalidUtf8InANumberedListIsRepaired) {
+  const std::string reply = "1. The arm reach" + std::string(28, '\xca') + "es the cube.\n2) The gripper closes // done";
+  const ojson j = parse_lenient_json(reply);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_NE(j["1"].get<std::string>().find("\xef\xbf\xbd"), std::string::npos);  // U+FFFD
+  EXPECT_EQ(j["2"], "The gripper closes // done");
+}

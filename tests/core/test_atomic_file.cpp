@@ -57,6 +57,15 @@ TEST(JsonFile, ParseErrorNamesTheFile) {
   } catch (const ig::Error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos);
   }
+  // Found by fuzz_keys / fuzz_concept_spec: a number past double's range is
+  // nlohmann's out_of_range, not a parse_error; it too names the file.
+  std::ofstream(p) << "{\"a\": 33e33200}";
+  try {
+    ig::read_json(p);
+    FAIL();
+  } catch (const ig::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json: not valid JSON"), std::string::npos) << e.what();
+  }
   ig::write_json_atomic(p, ig::json{{"a", 1}});
   EXPECT_EQ(ig::read_json(p)["a"], 1);
   EXPECT_THROW(ig::require(ig::read_json(p), "b", p), ig::Error);
