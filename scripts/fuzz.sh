@@ -90,9 +90,11 @@ for h in "${HARNESSES[@]}"; do
   log=$BUILD/fuzz-$h.log
   echo "fuzz: $h for ${SECONDS_EACH}s" >&2
   # -timeout: an input taking over 10 s is a hang finding; -rss_limit_mb: a
-  # memory blow-up is one too.
+  # memory blow-up is one too. fast_unwind_on_malloc=0: libhdf5 has no frame
+  # pointers, so without the slow unwinder its allocations have one-frame
+  # stacks and scripts/lsan.supp's leak:H5F_open cannot match them.
   set +e
-  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$ROOT/scripts/lsan.supp OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 nice "$exe" -max_total_time="$SECONDS_EACH" \
+  ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=$ROOT/scripts/lsan.supp OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 nice "$exe" -max_total_time="$SECONDS_EACH" \
     -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$FIND/$h/" \
     "$CORPUS/$h" > "$log" 2>&1
   set -e
