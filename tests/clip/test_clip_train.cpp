@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "../support/error_of.h"
+#include "../support/temp_dir.h"
 #include "../vlm/toy_demos.h"
 #include "clip/clip_frames.h"
 #include "clip/clip_loader.h"
@@ -29,17 +30,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Two PickCube demos without frames (rendered by replay), made once.
+// Two PickCube demos without frames (rendered by replay), made once per
+// test process: ctest runs the tests of this file in parallel processes, and
+// one shared directory would have them race for the demo file's output lock.
 const std::string& pick_demos() {
+  static const ig::test::TempDir dir("clip_train_demos");
   static const std::string path = [] {
     Progress::set_quiet(true);
-    const fs::path dir = fs::path(IG_BINARY_DIR) / "test_tmp" / "clip_train_demos";
-    fs::create_directories(dir);
     sim::GenerationOptions g;
     g.task = "PickCube";
     g.num = 2;
     g.seed = 11;
-    g.out_dir = dir.string();
+    g.out_dir = dir.path.string();
     return sim::generate_demos(g).h5_path;
   }();
   return path;
