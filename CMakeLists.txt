@@ -68,7 +68,7 @@ function(ig_stage name)
 endfunction()
 
 set(H5_LIBS ${HDF5_CXX_LIBRARIES} ${HDF5_C_LIBRARIES})
-ig_stage(core   DEPS nlohmann_json::nlohmann_json Threads::Threads OpenSSL::Crypto)
+ig_stage(core   DEPS nlohmann_json::nlohmann_json Threads::Threads OpenSSL::Crypto ZLIB::ZLIB)
 target_include_directories(ig_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(ig_core PRIVATE IG_DATA_DIR="${CMAKE_SOURCE_DIR}")
 ig_stage(data   DEPS ig_core ${H5_LIBS})

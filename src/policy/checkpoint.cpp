@@ -1,7 +1,5 @@
 #include "policy/checkpoint.h"
 
-#include <zlib.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_digest.h"
 #include "core/json_file.h"
 
 namespace fs = std::filesystem;
@@ -23,28 +22,6 @@ std::string meta_name(int64_t step) {
   char b[64];
   std::snprintf(b, sizeof b, "checkpoint_%06lld.json", static_cast<long long>(step));
   return b;
-}
-
-struct FileDigest {
-  int64_t bytes = 0;
-  uint32_t crc = 0;
-};
-
-FileDigest digest(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) fail(path, "weights", "cannot be opened");
-  FileDigest d;
-  uLong crc = crc32(0L, Z_NULL, 0);
-  std::vector<char> buf(1 << 20);
-  while (f) {
-    f.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    const auto n = f.gcount();
-    if (n <= 0) break;
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(buf.data()), static_cast<uInt>(n));
-    d.bytes += n;
-  }
-  d.crc = static_cast<uint32_t>(crc);
-  return d;
 }
 
 }  // namespace
@@ -73,7 +50,7 @@ void save_checkpoint(const std::string& dir, PolicyNetwork& net, torch::optim::O
     root.save_to(out.temp_path());
     out.commit();
   }
-  const FileDigest d = digest(weights);
+  const FileDigest d = file_digest(weights, "weights");
   meta["version"] = kCheckpointVersion;
   meta["kind"] = "policy-checkpoint";
   meta["weights"] = checkpoint_weights_name(step);
@@ -119,13 +96,8 @@ void load_checkpoint(const std::string& dir, const nlohmann::json& meta, PolicyN
                      torch::optim::Optimizer* optimizer) {
   const std::string weights = path_in(dir, meta.at("weights").get<std::string>());
   if (!fs::exists(weights)) fail(weights, "weights", "missing (the checkpoint's metadata names it)");
-  const FileDigest d = digest(weights);
-  const auto bytes = meta.at("weights_bytes").get<int64_t>();
-  if (d.bytes != bytes)
-    fail(weights, "weights", "truncated or altered: " + std::to_string(d.bytes) + " bytes, the metadata says " +
-                                 std::to_string(bytes));
-  if (d.crc != meta.at("weights_crc32").get<uint32_t>())
-    fail(weights, "weights", "corrupted: its CRC-32 differs from the metadata's");
+  check_file_digest(weights, "weights", {meta.at("weights_bytes").get<int64_t>(), meta.at("weights_crc32").get<uint32_t>()},
+                    "the metadata");
   try {
     torch::serialize::InputArchive root, model;
     root.load_from(weights);

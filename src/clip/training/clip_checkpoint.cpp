@@ -1,12 +1,11 @@
 #include "clip/training/clip_checkpoint.h"
 
-#include <zlib.h>
-
 #include <filesystem>
 #include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_digest.h"
 #include "core/json_file.h"
 
 namespace fs = std::filesystem;
@@ -17,21 +16,6 @@ namespace {
 constexpr const char* kWeights = "checkpoint.pt";
 constexpr const char* kMeta = "checkpoint.json";
 
-std::pair<int64_t, uint32_t> digest(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) fail(path, "checkpoint", "cannot be opened");
-  uLong crc = crc32(0L, Z_NULL, 0);
-  int64_t bytes = 0;
-  std::vector<char> buf(1 << 20);
-  while (f) {
-    f.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    const auto n = f.gcount();
-    if (n <= 0) break;
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(buf.data()), static_cast<uInt>(n));
-    bytes += n;
-  }
-  return {bytes, static_cast<uint32_t>(crc)};
-}
 }  // namespace
 
 std::string checkpoint_dir_for(const std::string& out) { return out + ".train"; }
@@ -51,11 +35,11 @@ void save_train_checkpoint(const std::string& dir, ClipModelImpl& model, torch::
     root.save_to(out.temp_path());
     out.commit();
   }
-  const auto [bytes, crc] = digest(weights);
+  const FileDigest d = file_digest(weights, "checkpoint");
   meta["kind"] = "clip-train-checkpoint";
   meta["version"] = 1;
-  meta["weights_bytes"] = bytes;
-  meta["weights_crc32"] = crc;
+  meta["weights_bytes"] = d.bytes;
+  meta["weights_crc32"] = d.crc;
   write_text_atomic((fs::path(dir) / kMeta).string(), meta.dump(1) + "\n");
 }
 
@@ -74,11 +58,8 @@ void load_train_checkpoint(const std::string& dir, const nlohmann::json& meta, C
                            torch::optim::Optimizer& optimizer) {
   const std::string weights = (fs::path(dir) / kWeights).string();
   if (!fs::exists(weights)) fail(weights, "checkpoint", "missing (checkpoint.json names it)");
-  const auto [bytes, crc] = digest(weights);
-  if (bytes != meta.at("weights_bytes").get<int64_t>())
-    fail(weights, "checkpoint", "truncated or altered: " + std::to_string(bytes) + " bytes, checkpoint.json says " +
-                                    std::to_string(meta.at("weights_bytes").get<int64_t>()));
-  if (crc != meta.at("weights_crc32").get<uint32_t>()) fail(weights, "checkpoint", "corrupted: its CRC-32 differs");
+  check_file_digest(weights, "checkpoint",
+                    {meta.at("weights_bytes").get<int64_t>(), meta.at("weights_crc32").get<uint32_t>()}, "checkpoint.json");
   try {
     torch::serialize::InputArchive root, m, o;
     root.load_from(weights);
