@@ -9,6 +9,15 @@
 
 namespace ig {
 
+// splitmix64's finaliser: decorrelates the streams derived from one seed
+// (seed ^ index would give neighbouring generators similar starts).
+inline uint64_t splitmix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
 // Uniform integer in [0, n), n >= 1, without modulo bias (rejection).
 inline uint64_t uniform_below(std::mt19937_64& rng, uint64_t n) {
   const uint64_t limit = UINT64_MAX - UINT64_MAX % n;

@@ -6,20 +6,13 @@
 
 #include "core/error.h"
 #include "core/progress.h"
+#include "core/seeded_random.h"
 #include "data/key_events.h"
 #include "data/obs_stats.h"
 
 namespace ig {
 
 namespace {
-
-// splitmix64: decorrelates the per-trajectory streams derived from one seed.
-uint64_t mix(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 double bump(double t, double centre, double width) {
   const double d = (t - centre) / width;
@@ -99,7 +92,7 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
 
   // Paraphrase distortions belong to the wording, so they are shared by all
   // trajectories: one stream for them.
-  std::mt19937_64 prng(mix(seed ^ 0x5041524150485241ull));
+  std::mt19937_64 prng(splitmix64(seed ^ 0x5041524150485241ull));
   std::normal_distribution<double> g01(0.0, 1.0);
   std::vector<double> gain(K * M), offset(K * M), pshift(K * M);
   for (int64_t j = 0; j < K * M; ++j) {
@@ -117,7 +110,7 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
     const int64_t L = ep.length() + 1;
     s.lengths[i] = static_cast<int32_t>(L);
     if (static_cast<int64_t>(key_times[i].size()) != K) fail("synthetic VLM", "key_times", "ragged K");
-    std::mt19937_64 rng(mix(seed) ^ mix(static_cast<uint64_t>(i) + 1));
+    std::mt19937_64 rng(splitmix64(seed) ^ splitmix64(static_cast<uint64_t>(i) + 1));
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     const double width = std::max(p.width_min, p.width_frac * L) * std::exp(p.width_jitter * g01(rng));
     for (int64_t k = 0; k < K; ++k) {

@@ -8,21 +8,14 @@
 #include "clip/clip_frames.h"
 #include "clip/clip_preprocess.h"
 #include "core/error.h"
+#include "core/seeded_random.h"
 #include "data/demo_file.h"
 
 namespace ig::clip {
 
-namespace {
-uint64_t splitmix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-}  // namespace
-
 uint64_t caption_seed(uint64_t seed, int64_t file, int64_t epoch) {
-  return splitmix(seed ^ splitmix(static_cast<uint64_t>(file) * 0x100000001ULL + splitmix(static_cast<uint64_t>(epoch))));
+  return splitmix64(seed ^
+                    splitmix64(static_cast<uint64_t>(file) * 0x100000001ULL + splitmix64(static_cast<uint64_t>(epoch))));
 }
 
 struct TrainingSet::Impl {
