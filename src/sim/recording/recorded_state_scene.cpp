@@ -105,6 +105,8 @@ void RecordedStateScene::use(const TrajectoryLayout& L) {
     if (!actor_col_.count(a)) fail(file_, L.group + "/env_states/actors/" + a, "missing (" + env_id_ + " records it)");
 }
 
+const PegInsertionSide& RecordedStateScene::peg_env() const { return static_cast<const PegInsertionSide&>(*env_); }
+
 std::string RecordedStateScene::object_actor() const {
   if (env_id_ == "PickCube-v1") return "cube";
   if (env_id_ == "StackCube-v1") return "cubeA";
@@ -134,7 +136,7 @@ void RecordedStateScene::build_peg_scene(const Episode& ep) {
              "ManiSkill3 b67eba7, so the object sizes are unknown");
   std::array<double, 7> box{};
   for (int k = 0; k < 7; ++k) box[k] = row0[actor_col_.at("box_with_hole") + k];
-  auto& peg = static_cast<PegInsertionSide&>(*env_);
+  PegInsertionSide& peg = static_cast<PegInsertionSide&>(*env_);
   peg.build_recorded(d.size, d.center, box);
   actor_body_["peg"] = peg.peg_body();
   built_episode_ = ep.episode_id;
@@ -204,19 +206,15 @@ void RecordedStateScene::set(const Episode& ep, int64_t t) {
 std::map<std::string, bool> RecordedStateScene::flags() const {
   const mjModel* m = env_->model();
   const mjData* d = env_->data();
-  if (env_id_ == "PegInsertionSide-v1") {
-    // The grasp with ManiSkill3's default 85 degree rule, as for the cubes:
-    // its 20 degree rule (the v1 reward's) misses the thin peg of episode 2
-    // of the fixture for 93 rows, held by both fingers with 25 N each but
-    // at an angle in our finger geometry (docs/outside-demos.md).
-    // pre_inserted is ManiSkill2's rule (v1 does not evaluate it); success
-    // stays the file's own.
-    const auto& peg = static_cast<const PegInsertionSide&>(*env_);
-    const bool grasped = is_grasped(m, d, env_->robot(), actor_body_.at("peg"), kMs3GraspMaxAngle);
-    return {{"is_grasped", grasped}, {"pre_inserted", grasped && peg.aligned_with_hole()}};
-  }
+  // The grasp with ManiSkill3's default 85 degree rule, the peg's too: the
+  // 20 degree rule of v1's peg reward misses the thin peg of episode 2 of
+  // the fixture for 93 rows, held by both fingers with 25 N each but at an
+  // angle in our finger geometry (docs/outside-demos.md).
   std::map<std::string, bool> f = {
       {grasp_flag(), is_grasped(m, d, env_->robot(), actor_body_.at(object_actor()), kMs3GraspMaxAngle)}};
+  // pre_inserted is ManiSkill2's rule (v1 does not evaluate it); success
+  // stays the file's own.
+  if (env_id_ == "PegInsertionSide-v1") f["pre_inserted"] = f.at("is_grasped") && peg_env().aligned_with_hole();
   if (env_id_ == "StackCube-v1") {
     const auto A = actor_pose("cubeA"), B = actor_pose("cubeB");
     const double xy = std::hypot(A[0] - B[0], A[1] - B[1]);
@@ -228,12 +226,11 @@ std::map<std::string, bool> RecordedStateScene::flags() const {
 double RecordedStateScene::tcp_to_object() const {
   const auto tcp = env_->robot().tcp_pose(env_->data());
   if (env_id_ == "PegInsertionSide-v1") {  // to the nearest point of the peg's axis
-    const auto& peg = static_cast<const PegInsertionSide&>(*env_);
     const auto p = actor_pose("peg");
-    const double L = peg.size().half_length;
-    // the peg's x axis in world from its quaternion (w, x, y, z)
-    const double w = p[3], x = p[4], y = p[5], z = p[6];
-    const double ax[3] = {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
+    const double L = peg_env().size().half_length;
+    const mjtNum q[4] = {p[3], p[4], p[5], p[6]}, x_axis[3] = {1, 0, 0};
+    mjtNum ax[3];
+    mju_rotVecQuat(ax, x_axis, q);  // the peg's x axis in world
     const double d[3] = {tcp[0] - p[0], tcp[1] - p[1], tcp[2] - p[2]};
     const double s = std::clamp(d[0] * ax[0] + d[1] * ax[1] + d[2] * ax[2], -L, L);
     double r2 = 0;
@@ -284,7 +281,7 @@ std::vector<float> RecordedStateScene::observation() const {
     } else if (f.name == "peg_pose") {
       put(pose["peg"].data(), 7);
     } else if (f.name == "peg_half_size" || f.name == "box_hole_pose" || f.name == "box_hole_radius") {
-      const auto& peg = static_cast<const PegInsertionSide&>(*env_);
+      const PegInsertionSide& peg = peg_env();
       const PegSize& s = peg.size();
       if (f.name == "peg_half_size") {
         const double h[3] = {s.half_length, s.radius, s.radius};

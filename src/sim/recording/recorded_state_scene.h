@@ -25,6 +25,7 @@
 
 namespace ig::sim {
 
+class PegInsertionSide;
 class RecordedStateScene;
 
 // One recorded episode with what our scene derives from its states: `obs`
@@ -90,6 +91,7 @@ class RecordedStateScene {
   std::vector<float> row_;                    // the recorded state now set
   std::array<double, 7> actor_pose(const std::string& name) const;  // recorded xyz + quat wxyz
   std::string object_actor() const;  // the object grasped: cube, cubeA, peg
+  const PegInsertionSide& peg_env() const;  // PegInsertionSide-v1 only
   void build_peg_scene(const Episode& ep);
   int64_t built_episode_ = -1;  // PegInsertionSide: the episode whose peg and hole the scene holds
 };
