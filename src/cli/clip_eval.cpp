@@ -24,6 +24,9 @@ void run(const EvalArgs& a) {
       out.push_back({{"pool", s.pool},
                      {"pairs", s.pairs},
                      {"chance_top1", s.chance_top1},
+                     {"chance_top5", s.chance_top5},
+                     {"facts_chance_top1", s.facts_chance_top1},
+                     {"facts_chance_top5", s.facts_chance_top5},
                      {"t2i_top1", s.t2i_top1},
                      {"t2i_top5", s.t2i_top5},
                      {"i2t_top1", s.i2t_top1},
@@ -35,13 +38,14 @@ void run(const EvalArgs& a) {
     std::printf("%s\n", out.dump(1).c_str());
     return;
   }
-  std::printf("| pool | pairs | t2i top-1 | t2i top-5 | i2t top-1 | i2t top-5 | same facts: t2i top-1 | t2i top-5 | i2t top-1 | i2t top-5 | chance top-1 |\n");
-  std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  // each block of four figures is followed by what a random ranking scores
+  std::printf("| pool | pairs | t2i top-1 | t2i top-5 | i2t top-1 | i2t top-5 | chance top-1 / top-5 | same facts: t2i top-1 | t2i top-5 | i2t top-1 | i2t top-5 | chance top-1 / top-5 |\n");
+  std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   for (const auto& s : scores)
-    std::printf("| %s | %lld | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.2f %% |\n",
+    std::printf("| %s | %lld | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.2f / %.2f %% | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.1f / %.1f %% |\n",
                 s.pool.c_str(), static_cast<long long>(s.pairs), 100 * s.t2i_top1, 100 * s.t2i_top5, 100 * s.i2t_top1,
-                100 * s.i2t_top5, 100 * s.t2i_facts_top1, 100 * s.t2i_facts_top5, 100 * s.i2t_facts_top1,
-                100 * s.i2t_facts_top5, 100 * s.chance_top1);
+                100 * s.i2t_top5, 100 * s.chance_top1, 100 * s.chance_top5, 100 * s.t2i_facts_top1, 100 * s.t2i_facts_top5,
+                100 * s.i2t_facts_top1, 100 * s.i2t_facts_top5, 100 * s.facts_chance_top1, 100 * s.facts_chance_top5);
 }
 
 void setup(CLI::App& app) {

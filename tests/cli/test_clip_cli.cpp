@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "clip/safetensors_file.h"
 #include "program_run.h"
 #include "vlm/scores_file.h"
 
@@ -149,6 +150,75 @@ TEST(ClipCli, ScoreWithClipWritesTheScoresFile) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("--weights"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "bad.h5"));
+}
+
+// The from-pixels pipeline as `make demo-pixels` runs it, at toy size: a CLIP
+// trained on the frames of some demos (replayed and rendered from the
+// workspace camera), then caption retrieval, scores, keys and their error on
+// demos of other seeds.
+TEST(ClipCli, TrainedOnFramesItScoresGroundsAndEvaluatesOtherDemos) {
+  const fs::path dir = scratch("pixels");
+  auto generate = [&](const std::string& seed, const std::string& out) {
+    const CliRun g = run("demos generate --task PickCube --num 2 --seed " + seed + " --out " + (dir / out).string(), dir);
+    EXPECT_EQ(g.code, 0) << g.err;
+    return (dir / out / "trajectory.state.pd_joint_delta_pos.h5").string();
+  };
+  const std::string train = generate("50000", "train"), held_out = generate("1", "held_out");
+  ASSERT_TRUE(fs::exists(train) && fs::exists(held_out));
+  const std::string model = (dir / "m.safetensors").string();
+  const std::string small =
+      " --image-size 32 --patch 8 --vision-width 32 --vision-layers 1 --vision-heads 2 --text-width 32"
+      " --text-layers 1 --text-heads 2 --embed-dim 32 --batch 16 --warmup 1 --every 4";
+  CliRun r = run("clip train --demos " + train + small + " --epochs 2 --out " + model, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // the last line says what was trained, how fast, and where it went
+  EXPECT_NE(r.out.find("pairs from 2 episodes (workspace_camera@32"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("samples/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("-> " + model), std::string::npos) << r.out;
+  // the architecture and the camera travel in the file
+  const auto md = ig::clip::read_safetensors(model).metadata;
+  EXPECT_EQ(md.at("camera"), "workspace_camera");
+  EXPECT_EQ(md.at("train_tasks"), "PickCube");
+  EXPECT_EQ(md.at("image_resolution"), "32");
+
+  r = run("clip eval --weights " + model + " --demos " + held_out + " --every 4 --json", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json ev = nlohmann::json::parse(r.out);
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0]["pool"], "PickCube");
+  const double pairs = ev[0]["pairs"];
+  EXPECT_GT(pairs, 10);
+  EXPECT_DOUBLE_EQ(ev[0]["chance_top1"].get<double>(), 1 / pairs);
+  // same facts is at least as likely by chance as the exact pair
+  EXPECT_GE(ev[0]["facts_chance_top1"].get<double>(), ev[0]["chance_top1"].get<double>());
+  for (const char* k : {"t2i_top1", "t2i_top5", "i2t_top1", "i2t_top5", "t2i_facts_top5"}) {
+    EXPECT_GE(ev[0][k].get<double>(), 0) << k;
+    EXPECT_LE(ev[0][k].get<double>(), 1) << k;
+  }
+
+  const std::string concepts = std::string(IG_SOURCE_DIR) + "/concepts/PickCube.json";
+  const std::string scores = (dir / "scores.h5").string(), keys = (dir / "keys.json").string();
+  r = run("score --vlm clip --weights " + model + " --demos " + held_out + " --concepts " + concepts + " --out " + scores,
+          dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const ig::Scores s = ig::read_scores(scores);
+  EXPECT_EQ(s.N(), 2);
+  EXPECT_EQ(s.K(), 5);
+  r = run("ground --demos " + held_out + " --concepts " + concepts + " --scores " + scores +
+              " --method vlm-only --out " + keys,
+          dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("ground-eval --keys " + keys + " --demos " + held_out + " --concepts " + concepts + " --json", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json ge = nlohmann::json::parse(r.out);
+  EXPECT_EQ(ge["overall"]["n"], 10);  // 2 demos x 5 concepts, every one scored
+  EXPECT_GE(ge["overall"]["mae_frames"].get<double>(), 0);
+
+  // an image size the ViT tower cannot take: one line, nothing written
+  r = run("clip train --demos " + train + small + " --image-size 36 --out " + (dir / "bad.safetensors").string(), dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--image-size"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.safetensors"));
 }
 
 }  // namespace

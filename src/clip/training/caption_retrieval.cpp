@@ -1,5 +1,7 @@
 #include "clip/training/caption_retrieval.h"
 
+#include <map>
+
 #include "captions/episode_captioner.h"
 #include "clip/clip_frames.h"
 #include "clip/clip_scorer.h"
@@ -30,9 +32,12 @@ RetrievalScores score_pool(const std::string& name, const torch::Tensor& im, con
   r.pool = name;
   const int64_t n = im.size(0);
   r.pairs = n;
-  r.chance_top1 = 1.0 / static_cast<double>(n);
-  const torch::Tensor sim = torch::matmul(im, tx.t());  // [image, text]
   const int64_t k = std::min<int64_t>(5, n);
+  r.chance_top1 = 1.0 / static_cast<double>(n);
+  r.chance_top5 = static_cast<double>(k) / static_cast<double>(n);
+  r.facts_chance_top1 = same_facts_chance(facts, 1);
+  r.facts_chance_top5 = same_facts_chance(facts, 5);
+  const torch::Tensor sim = torch::matmul(im, tx.t());  // [image, text]
   auto rate = [&](const torch::Tensor& s, double& top1, double& top5, double& f1, double& f5) {
     // s [query, candidate]; the query's own candidate has the same index.
     const torch::Tensor top = std::get<1>(s.topk(k, 1)).contiguous();
@@ -53,6 +58,23 @@ RetrievalScores score_pool(const std::string& name, const torch::Tensor& im, con
 }
 
 }  // namespace
+
+double same_facts_chance(const std::vector<std::string>& facts, int64_t k) {
+  const int64_t n = static_cast<int64_t>(facts.size());
+  if (n == 0) return 0;
+  k = std::min(k, n);
+  std::map<std::string, int64_t> count;
+  for (const auto& f : facts) ++count[f];
+  double sum = 0;
+  for (const auto& f : facts) {
+    // C(n - m, k) / C(n, k) as a product, no large binomials
+    const int64_t m = count[f];
+    double miss = 1;
+    for (int64_t j = 0; j < k; ++j) miss *= static_cast<double>(n - m - j) / static_cast<double>(n - j);
+    sum += 1 - std::max(0.0, miss);
+  }
+  return sum / static_cast<double>(n);
+}
 
 std::vector<RetrievalScores> evaluate_retrieval(const RetrievalOptions& opt) {
   if (opt.every < 1) fail("--every", "must be at least 1");

@@ -28,8 +28,18 @@ struct RetrievalScores {
   int64_t pairs = 0;
   double t2i_top1 = 0, t2i_top5 = 0, i2t_top1 = 0, i2t_top5 = 0;                  // exact pair
   double t2i_facts_top1 = 0, t2i_facts_top5 = 0, i2t_facts_top1 = 0, i2t_facts_top5 = 0;  // same facts
-  double chance_top1 = 0;  // 1 / pairs
+  // What a random ranking scores: exact pair 1/pairs and min(5, pairs)/pairs;
+  // same facts, the mean over queries of same_facts_chance (much higher than
+  // 1/pairs where many frames share their facts).
+  double chance_top1 = 0, chance_top5 = 0;
+  double facts_chance_top1 = 0, facts_chance_top5 = 0;
 };
+
+// The probability that a uniformly random choice of k of the n candidates
+// (n = facts.size(), the query among them) holds one with the query's facts,
+// averaged over every query: with m_q the number of candidates whose facts
+// equal query q's (q itself included), 1 - C(n - m_q, k) / C(n, k).
+double same_facts_chance(const std::vector<std::string>& facts, int64_t k);
 
 std::vector<RetrievalScores> evaluate_retrieval(const RetrievalOptions& opt);
 
