@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= 2
 OUT   ?= out/demo
 
-.PHONY: setup build demo test bench clean test-asan fuzz
+.PHONY: setup build demo demo-pixels test bench clean test-asan fuzz
 
 setup:
 	bash scripts/setup.sh
@@ -14,6 +14,11 @@ build: setup
 
 demo: build
 	bash scripts/demo.sh $(BUILD)/infoground $(OUT)
+
+# The same job from pixels: a small CLIP trained on rendered demos (docs/clip.md).
+PIXELS_OUT ?= out/demo-pixels
+demo-pixels: build
+	bash scripts/demo_pixels.sh $(BUILD)/infoground $(PIXELS_OUT)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 600

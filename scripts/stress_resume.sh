@@ -6,7 +6,8 @@
 #   scripts/stress_resume.sh [PROGRAM] [TRIALS] [WORKDIR]
 # Prints one line per command: "<command>: N/TRIALS resumed to identical output".
 set -uo pipefail
-IG=${1:-build/infoground}; TRIALS=${2:-20}; W=${3:-$(mktemp -d /tmp/ig_stress.XXXX)}
+IG=$(realpath "${1:-build/infoground}"); TRIALS=${2:-20}; W=$(realpath -m "${3:-$(mktemp -d /tmp/ig_stress.XXXX)}")
+# (absolute: every run below starts in a directory of its own)
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 export OMP_WAIT_POLICY=PASSIVE
 NAME=trajectory.state.pd_joint_delta_pos
