@@ -181,7 +181,7 @@ Score evaluate(const TaskData& d, const Keys& k, double seconds) {
 // KSL-Net settings: `paper` (the paper's exact form, ksl_trainer.h
 // paper_variant), head=conv|mlp, length=own|interpolate, smooth=<σ_0 share>,
 // until=<share>, est=marginal|difference, li=<λ_i>, dt=, dt2=, epochs=,
-// tau=<f^c logit scale>. "@tau<X>" is short for tau=X. Plain "infoground"
+// tau=<f^c logit scale>, refine=cell|none. "@tau<X>" is short for tau=X. Plain "infoground"
 // and "ksl-vlm-only" run the defaults.
 struct MethodSpec {
   std::string method;
@@ -208,7 +208,7 @@ MethodSpec parse_method(const std::string& name, const ground::KslTrainOptions& 
   for (const auto& kv : split(rest)) {
     const auto eq = kv.find('=');
     const std::string k = kv.substr(0, eq), v = eq == std::string::npos ? "" : kv.substr(eq + 1);
-    if (k == "paper") o = ground::paper_variant(o), m.go.own_length = false;
+    if (k == "paper") o = ground::paper_variant(o), m.go.own_length = false, m.go.refine_in_cell = false;
     else if (k == "head") o.head = ground::parse_ksl_head(v);
     else if (k == "length") m.go.own_length = v == "own";
     else if (k == "smooth") o.fc_smooth = std::stod(v);
@@ -219,6 +219,7 @@ MethodSpec parse_method(const std::string& name, const ground::KslTrainOptions& 
     else if (k == "dt2") o.dt2 = std::stod(v);
     else if (k == "epochs") o.epochs = std::stoll(v);
     else if (k == "tau") m.go.logit_scale = std::stod(v);
+    else if (k == "refine") m.go.refine_in_cell = v == "cell";
     else fail(name, "unknown setting '" + k + "'");
   }
   return m;

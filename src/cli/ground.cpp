@@ -16,7 +16,7 @@ namespace {
 
 struct GroundArgs {
   std::string demos, concepts, scores, method = "infoground", out, length = "interpolate";
-  std::string head = "mlp", info_estimator = "marginal";
+  std::string head = "mlp", info_estimator = "marginal", refine = "none";
   bool paper = false;
   ig::ground::KslTrainOptions train;
   ig::BaselineOptions baseline;
@@ -42,6 +42,8 @@ void run(GroundArgs a) {
   if (a.paper && a.length == "own") a.length = "interpolate";
   go.logit_scale = a.logit_scale;
   go.own_length = a.length == "own";
+  if (a.refine != "none" && a.refine != "cell") ig::fail("--refine", "must be none or cell, got '" + a.refine + "'");
+  go.refine_in_cell = a.refine == "cell" && !a.paper;
   go.length = go.own_length ? ig::LengthStrategy::Interpolate
                             : ig::parse_length_strategy(a.length == "pad" ? "reflect-pad" : a.length, "--length");
   if (ksl) {
@@ -118,9 +120,13 @@ void setup(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--info-estimator", a->info_estimator, "information boost estimator: marginal (Eq. 7) or difference")
       ->capture_default_str();
+  sub->add_option("--refine", a->refine,
+                  "after inference: none, or cell (each key moves to the f^c peak within the own frames its "
+                  "normalised frame spans)")
+      ->capture_default_str();
   sub->add_flag("--paper", a->paper,
-                "the paper's exact form: mlp head, interpolate, no f^c smoothing, marginal boost "
-                "(overrides those four options)");
+                "the paper's exact form: mlp head, interpolate, no f^c smoothing, marginal boost, no refinement "
+                "(overrides those options)");
   sub->add_option("--logit-scale", a->logit_scale, "τ for f^c (default: the scores file's)");
   sub->add_option("--width", o.width, "KSL-Net conv channels")->capture_default_str();
   sub->add_option("--conv-layers", o.conv_layers, "KSL-Net conv layers")->capture_default_str();

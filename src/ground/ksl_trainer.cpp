@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/progress.h"
+#include "ground/key_refinement.h"
 #include "core/runtime.h"
 #include "ground/fc_smoothing.h"
 #include "ground/grounding_inputs.h"
@@ -234,6 +235,8 @@ void validate(const KslGroundOptions& go) {
   validate(go.train);
   if (go.own_length && go.train.head != KslHead::Conv)
     fail("--length", "own (no length normalisation) needs --head conv: the mlp head outputs a fixed T");
+  if (go.refine_in_cell && (go.own_length || go.length != LengthStrategy::Interpolate))
+    fail("--refine", "cell needs --length interpolate: the other modes keep every own frame, so no frame is hidden");
 }
 
 Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGroundOptions& go) {
@@ -241,7 +244,8 @@ Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGr
   validate(go);
   KslTrainOptions o = go.train;
   if (method == "ksl-vlm-only") o.lambda_info = 0;
-  const TrajectoryFeatures data = grounding_features(in, go.logit_scale, go.length, go.own_length);
+  const RawGroundingInputs raw = raw_grounding_inputs(in, go.logit_scale);
+  const TrajectoryFeatures data = build_trajectory_features(raw, go.length, in.scores_path, go.own_length);
   const double tau = go.logit_scale < 0 ? in.scores->logit_scale : go.logit_scale;
   nlohmann::json params = {
       {"seed", o.seed},           {"epochs", o.epochs},
@@ -263,11 +267,12 @@ Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGr
         {"fc_smooth", o.fc_smooth},
         {"fc_smooth_until", o.fc_smooth_until},
         {"info_estimator", info_estimator_name(o.info_estimator)},
+        {"refine", go.refine_in_cell ? "cell" : "none"},
         {"paper_exact", o.head == KslHead::Mlp && o.fc_smooth == 0 && o.info_estimator == InfoEstimator::Marginal &&
-                            !go.own_length && go.length == LengthStrategy::Interpolate}}},
+                            !go.own_length && go.length == LengthStrategy::Interpolate && !go.refine_in_cell}}},
       {"concept_embedding", data.one_hot_concepts ? "one-hot" : "mean text embedding"},
       {"image_embeddings", in.scores->has_embeddings()},
-      {"inference", "round(soft index)"},
+      {"inference", go.refine_in_cell ? "round(soft index), then the f^c peak within its cell" : "round(soft index)"},
       {"threads", ig::num_threads()},
   };
   KslResult r = train_ksl(data, o);
@@ -288,6 +293,7 @@ Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGr
                    "its peak, so training had no compatibility gradient there; a lower --logit-scale (e.g. 40) "
                    "widens f^c (docs/ksl-net.md, \"Stuck concepts\")\n",
                    method.c_str(), k + 1, in.spec.concepts[k].description.c_str(), 100.0 * off_peak[k]);
+  if (go.refine_in_cell) r.index = refine_keys_in_cell(raw.fc, r.index, data.T);
   Keys keys = empty_keys(in, method, params);
   for (int64_t i = 0; i < in.N(); ++i)
     for (int k = 0; k < in.K(); ++k) {

@@ -102,9 +102,13 @@ struct KslGroundOptions {
   double logit_scale = -1;  // τ for f^c; < 0: the scores file's own
   LengthStrategy length = LengthStrategy::Interpolate;
   bool own_length = false;  // no length normalisation (needs the conv head)
+  // After inference, move each key to the highest f^c within the span of
+  // its normalised frame (key_refinement.h); needs interpolation.
+  bool refine_in_cell = false;
 };
 
-// validate(train) and the combination: --length own needs the conv head.
+// validate(train) and the combinations: --length own needs the conv head,
+// --refine cell needs --length interpolate.
 void validate(const KslGroundOptions& o);
 
 // Builds the inputs, trains, and returns keys.json's content: the keys at

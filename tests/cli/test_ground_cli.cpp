@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../vlm/toy_demos.h"
+#include "ground/key_refinement.h"
 #include "ground/keys_file.h"
 #include "program_run.h"
 
@@ -95,7 +96,35 @@ TEST_F(GroundCli, VlmOnlyAblationAndBaselineDispatch) {
   EXPECT_EQ(l.code, 0) << l.err;
 }
 
+// --refine cell trains the same network (same seed) and then moves each key
+// at most half a normalised frame's span, to where f^c is higher.
+TEST_F(GroundCli, RefineMovesKeysOnlyInsideTheirNormalisedFrame) {
+  const std::string args = "--method infoground --epochs 3 --batch 4 --seed 2 --out ";
+  ASSERT_EQ(run(ground(args + p("plain.json"))).code, 0);
+  const CliRun r = run(ground("--refine cell " + args + p("refined.json")));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const ig::Keys a = ig::read_keys(p("plain.json")), b = ig::read_keys(p("refined.json"));
+  EXPECT_EQ(a.parameters["training"]["final_loss"], b.parameters["training"]["final_loss"]);
+  EXPECT_EQ(b.parameters["variant"]["refine"], "cell");
+  EXPECT_EQ(a.parameters["variant"]["refine"], "none");
+  EXPECT_FALSE(b.parameters["variant"]["paper_exact"].get<bool>());
+  const int64_t T = b.parameters["normalised_length"];
+  int moved = 0;
+  for (int64_t i = 0; i < a.N(); ++i)
+    for (int64_t k = 0; k < a.K(); ++k) {
+      const int64_t d = std::abs(a.trajectories[i].keys[k].index - b.trajectories[i].keys[k].index);
+      EXPECT_LE(d, ig::ground::refinement_half_width(a.trajectories[i].length + 1, T)) << i << " " << k;  // length + 1 frames
+      moved += d > 0;
+    }
+  EXPECT_GT(moved, 0);  // the toy demos differ in length, so some frames were hidden
+  // --paper switches it off
+  ASSERT_EQ(run(ground("--refine cell --paper " + args + p("paper.json"))).code, 0);
+  EXPECT_EQ(ig::read_keys(p("paper.json")).parameters["variant"]["refine"], "none");
+}
+
 TEST_F(GroundCli, BadInputs) {
+  expect_error(ground("--refine peak"), "--refine");
+  expect_error(ground("--refine cell --length truncate"), "--refine");
   expect_error(ground("--method nonsense"), "--method");
   expect_error("ground --demos " + p("demos.h5") + " --concepts " + concepts() + " --method infoground", "--scores");
   expect_error(ground("--dt 4 --dt2 4"), "--dt2");
