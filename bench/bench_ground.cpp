@@ -210,7 +210,7 @@ MethodSpec parse_method(const std::string& name, const ground::KslTrainOptions& 
     const std::string k = kv.substr(0, eq), v = eq == std::string::npos ? "" : kv.substr(eq + 1);
     if (k == "paper") o = ground::paper_variant(o), m.go.own_length = false, m.go.refine_in_cell = false;
     else if (k == "head") o.head = ground::parse_ksl_head(v);
-    else if (k == "length") m.go.own_length = v == "own";
+    else if (k == "length") m.go.own_length = v == "own", m.go.refine_in_cell = m.go.refine_in_cell && v != "own";
     else if (k == "smooth") o.fc_smooth = std::stod(v);
     else if (k == "until") o.fc_smooth_until = std::stod(v);
     else if (k == "est") o.info_estimator = ground::parse_info_estimator(v);

@@ -16,7 +16,7 @@ namespace {
 
 struct GroundArgs {
   std::string demos, concepts, scores, method = "infoground", out, length = "interpolate";
-  std::string head = "mlp", info_estimator = "marginal", refine = "none";
+  std::string head = "mlp", info_estimator = "marginal", refine = "auto";
   bool paper = false;
   ig::ground::KslTrainOptions train;
   ig::BaselineOptions baseline;
@@ -42,8 +42,11 @@ void run(GroundArgs a) {
   if (a.paper && a.length == "own") a.length = "interpolate";
   go.logit_scale = a.logit_scale;
   go.own_length = a.length == "own";
-  if (a.refine != "none" && a.refine != "cell") ig::fail("--refine", "must be none or cell, got '" + a.refine + "'");
-  go.refine_in_cell = a.refine == "cell" && !a.paper;
+  if (a.refine != "auto" && a.refine != "none" && a.refine != "cell")
+    ig::fail("--refine", "must be auto, none or cell, got '" + a.refine + "'");
+  // auto: cell where the demos are interpolated (where frames are hidden), none otherwise
+  go.refine_in_cell = !a.paper && (a.refine == "cell" || (a.refine == "auto" && !go.own_length &&
+                                                          a.length == "interpolate"));
   go.length = go.own_length ? ig::LengthStrategy::Interpolate
                             : ig::parse_length_strategy(a.length == "pad" ? "reflect-pad" : a.length, "--length");
   if (ksl) {
@@ -121,8 +124,8 @@ void setup(CLI::App& app) {
   sub->add_option("--info-estimator", a->info_estimator, "information boost estimator: marginal (Eq. 7) or difference")
       ->capture_default_str();
   sub->add_option("--refine", a->refine,
-                  "after inference: none, or cell (each key moves to the f^c peak within the own frames its "
-                  "normalised frame spans)")
+                  "after inference: cell (each key moves to the f^c peak within the own frames its normalised "
+                  "frame spans), none, or auto (cell with --length interpolate, else none)")
       ->capture_default_str();
   sub->add_flag("--paper", a->paper,
                 "the paper's exact form: mlp head, interpolate, no f^c smoothing, marginal boost, no refinement "

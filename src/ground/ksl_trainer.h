@@ -103,8 +103,10 @@ struct KslGroundOptions {
   LengthStrategy length = LengthStrategy::Interpolate;
   bool own_length = false;  // no length normalisation (needs the conv head)
   // After inference, move each key to the highest f^c within the span of
-  // its normalised frame (key_refinement.h); needs interpolation.
-  bool refine_in_cell = false;
+  // its normalised frame (key_refinement.h); needs interpolation. Default
+  // on: 8 cells x 3 seeds, it halves the low-noise error and is within a
+  // seed's spread elsewhere (docs/ksl-net.md, "Refinement in the cell").
+  bool refine_in_cell = true;
 };
 
 // validate(train) and the combinations: --length own needs the conv head,

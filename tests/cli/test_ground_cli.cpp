@@ -100,8 +100,8 @@ TEST_F(GroundCli, VlmOnlyAblationAndBaselineDispatch) {
 // at most half a normalised frame's span, to where f^c is higher.
 TEST_F(GroundCli, RefineMovesKeysOnlyInsideTheirNormalisedFrame) {
   const std::string args = "--method infoground --epochs 3 --batch 4 --seed 2 --out ";
-  ASSERT_EQ(run(ground(args + p("plain.json"))).code, 0);
-  const CliRun r = run(ground("--refine cell " + args + p("refined.json")));
+  ASSERT_EQ(run(ground("--refine none " + args + p("plain.json"))).code, 0);
+  const CliRun r = run(ground(args + p("refined.json")));  // the default (auto: cell when interpolating)
   ASSERT_EQ(r.code, 0) << r.err;
   const ig::Keys a = ig::read_keys(p("plain.json")), b = ig::read_keys(p("refined.json"));
   EXPECT_EQ(a.parameters["training"]["final_loss"], b.parameters["training"]["final_loss"]);
@@ -117,9 +117,11 @@ TEST_F(GroundCli, RefineMovesKeysOnlyInsideTheirNormalisedFrame) {
       moved += d > 0;
     }
   EXPECT_GT(moved, 0);  // the toy demos differ in length, so some frames were hidden
-  // --paper switches it off
+  // --paper switches it off, and so does a length mode that hides no frame
   ASSERT_EQ(run(ground("--refine cell --paper " + args + p("paper.json"))).code, 0);
   EXPECT_EQ(ig::read_keys(p("paper.json")).parameters["variant"]["refine"], "none");
+  ASSERT_EQ(run(ground("--length truncate " + args + p("truncated.json"))).code, 0);
+  EXPECT_EQ(ig::read_keys(p("truncated.json")).parameters["variant"]["refine"], "none");
 }
 
 TEST_F(GroundCli, BadInputs) {
