@@ -5,8 +5,8 @@
 
 #include "cli/command.h"
 #include "cli/command_group.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_claim.h"
 #include "core/progress.h"
 #include "core/runtime.h"
 #include "eval/policy_results.h"
@@ -63,7 +63,8 @@ void run(const EvalArgs& a) {
   auto p = ig::policy::load_policy(a.model, a.checkpoint);
   const std::string task = p.meta.at("task").get<std::string>();
   const auto configs = split_configs(p.meta, task, a.split, a.episodes, a.model);
-  ig::AtomicFile probe(a.out);  // an unwritable --out fails now, not after the rollouts
+  // An unwritable --out, or a second eval writing it, fails now, not after the rollouts.
+  const ig::OutputClaim claim({{"--out", a.out}}, {{"--model", a.model}});
   torch::manual_seed(a.seed);
 
   ig::eval::PolicyResults r;

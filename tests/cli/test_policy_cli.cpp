@@ -16,6 +16,7 @@
 #include "core/json_file.h"
 #include "eval/policy_results.h"
 #include "policy/checkpoint.h"
+#include "core/output_lock.h"
 #include "program_run.h"
 
 namespace fs = std::filesystem;
@@ -142,6 +143,22 @@ TEST_F(PolicyCli, TrainBadInputs) {
   j["trajectories"].erase(j["trajectories"].begin());
   ig::write_json_atomic(p("fewer.json"), j);
   expect_error(train("--arch cotpc --keys " + p("fewer.json") + " --out " + p("x")), "fewer.json", p("x"));
+}
+
+// One writer per output: while another run holds a model directory or a
+// results file, a second one refuses with one line and writes nothing.
+TEST_F(PolicyCli, ASecondWriterOfAModelOrResultsIsRefused) {
+  {
+    const ig::OutputLock held(p("held"));  // as a running `policy train --out held` holds it
+    expect_error(train("--arch dt --out " + p("held") + tiny), "another infoground run is writing", p("held"));
+    expect_error(train("--arch dt --out " + p("held") + "/" + tiny), "another infoground run is writing", p("held"));
+  }
+  EXPECT_FALSE(fs::exists(p(".held.lock")));
+  {
+    const ig::OutputLock held(p("held.json"));
+    expect_error(eval("--episodes 1 --out " + p("held.json")), "another infoground run is writing", p("held.json"));
+  }
+  expect_error(train("--arch dt --out " + data.demos), "--demos", p("none"));
 }
 
 TEST_F(PolicyCli, EvalBadInputs) {
