@@ -16,7 +16,7 @@ namespace {
 
 struct GroundArgs {
   std::string demos, concepts, scores, method = "infoground", out, length = "interpolate";
-  std::string head = "mlp", info_estimator = "marginal", refine = "auto";
+  std::string head = "mlp", info_estimator = "marginal", refine = "none";
   bool paper = false;
   ig::ground::KslTrainOptions train;
   ig::BaselineOptions baseline;
@@ -124,8 +124,9 @@ void setup(CLI::App& app) {
   sub->add_option("--info-estimator", a->info_estimator, "information boost estimator: marginal (Eq. 7) or difference")
       ->capture_default_str();
   sub->add_option("--refine", a->refine,
-                  "after inference: cell (each key moves to the f^c peak within the own frames its normalised "
-                  "frame spans), none, or auto (cell with --length interpolate, else none)")
+                  "after inference: none, cell (each key moves to the f^c peak within the own frames its "
+                  "normalised frame spans; helps at low VLM noise, costs a little at medium and high), or auto "
+                  "(cell with --length interpolate, else none)")
       ->capture_default_str();
   sub->add_flag("--paper", a->paper,
                 "the paper's exact form: mlp head, interpolate, no f^c smoothing, marginal boost, no refinement "

@@ -103,10 +103,11 @@ struct KslGroundOptions {
   LengthStrategy length = LengthStrategy::Interpolate;
   bool own_length = false;  // no length normalisation (needs the conv head)
   // After inference, move each key to the highest f^c within the span of
-  // its normalised frame (key_refinement.h); needs interpolation. Default
-  // on: 8 cells x 3 seeds, it halves the low-noise error and is within a
-  // seed's spread elsewhere (docs/ksl-net.md, "Refinement in the cell").
-  bool refine_in_cell = true;
+  // its normalised frame (key_refinement.h); needs interpolation. Off by
+  // default: it halves the low-noise error but at the default 200 epochs
+  // costs 0.13-0.18 frames at medium and high noise (docs/ksl-net.md,
+  // "Refinement in the cell").
+  bool refine_in_cell = false;
 };
 
 // validate(train) and the combinations: --length own needs the conv head,

@@ -101,12 +101,15 @@ TEST_F(GroundCli, VlmOnlyAblationAndBaselineDispatch) {
 TEST_F(GroundCli, RefineMovesKeysOnlyInsideTheirNormalisedFrame) {
   const std::string args = "--method infoground --epochs 3 --batch 4 --seed 2 --out ";
   ASSERT_EQ(run(ground("--refine none " + args + p("plain.json"))).code, 0);
-  const CliRun r = run(ground(args + p("refined.json")));  // the default (auto: cell when interpolating)
+  const CliRun r = run(ground("--refine auto " + args + p("refined.json")));  // auto: cell when interpolating
   ASSERT_EQ(r.code, 0) << r.err;
   const ig::Keys a = ig::read_keys(p("plain.json")), b = ig::read_keys(p("refined.json"));
   EXPECT_EQ(a.parameters["training"]["final_loss"], b.parameters["training"]["final_loss"]);
   EXPECT_EQ(b.parameters["variant"]["refine"], "cell");
   EXPECT_EQ(a.parameters["variant"]["refine"], "none");
+  // the default is none
+  ASSERT_EQ(run(ground(args + p("default.json"))).code, 0);
+  EXPECT_EQ(ig::read_keys(p("default.json")).parameters["variant"]["refine"], "none");
   EXPECT_FALSE(b.parameters["variant"]["paper_exact"].get<bool>());
   const int64_t T = b.parameters["normalised_length"];
   int moved = 0;
@@ -120,7 +123,7 @@ TEST_F(GroundCli, RefineMovesKeysOnlyInsideTheirNormalisedFrame) {
   // --paper switches it off, and so does a length mode that hides no frame
   ASSERT_EQ(run(ground("--refine cell --paper " + args + p("paper.json"))).code, 0);
   EXPECT_EQ(ig::read_keys(p("paper.json")).parameters["variant"]["refine"], "none");
-  ASSERT_EQ(run(ground("--length truncate " + args + p("truncated.json"))).code, 0);
+  ASSERT_EQ(run(ground("--refine auto --length truncate " + args + p("truncated.json"))).code, 0);
   EXPECT_EQ(ig::read_keys(p("truncated.json")).parameters["variant"]["refine"], "none");
 }
 
