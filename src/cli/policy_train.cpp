@@ -1,13 +1,11 @@
 // `infoground policy train`: a CoTPC, DT or BC policy from demonstrations
 // and (CoTPC) a keys file, checkpointed and resumable (docs/policy.md).
 #include <cstdio>
-#include <filesystem>
 
 #include "cli/command.h"
 #include "cli/command_group.h"
 #include "core/error.h"
 #include "core/output_claim.h"
-#include "core/output_lock.h"
 #include "core/runtime.h"
 #include "policy/policy_trainer.h"
 #include "policy/training_schedule.h"
@@ -40,17 +38,10 @@ void run(TrainArgs a, const CLI::App& sub) {
   probe.max_timestep = 1;
   ig::policy::validate(probe);
   // One writer per model directory: a second `policy train` on the same
-  // --out would interleave checkpoints. The lock sits beside the directory
-  // (.DIR.lock) and is taken before the data load; inputs are never the output.
-  namespace fs = std::filesystem;
-  fs::path dir = fs::path(a.out).lexically_normal();
-  if (dir.filename().empty()) dir = dir.parent_path();  // "m/" names m
-  for (const auto& [flag, in] : {std::pair<std::string, std::string>{"--demos", a.demos}, {"--keys", a.keys}})
-    if (!in.empty() && ig::same_file(dir.string(), in))
-      ig::fail("--out", a.out + " is also the " + flag + " input; choose another model directory");
-  std::error_code ec;
-  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
-  const ig::OutputLock lock(dir.string());
+  // --out would interleave checkpoints. Claimed (.DIR.lock beside it) before
+  // the data load; inputs are never the output.
+  const ig::OutputClaim claim({{"--out", a.out}}, {{"--demos", a.demos}, {"--keys", a.keys}},
+                              ig::OutputKind::directory);
   const auto data = ig::policy::load_training_data(a.demos, c.uses_keys() ? a.keys : "", a.opt.num_demos, a.opt.seed);
   const auto r = ig::policy::train_policy(data, a.opt);
   if (r.already_trained)

@@ -38,8 +38,32 @@ static void check_writable(const NamedPath& out) {
     fail(out.path, "", "exists and cannot be replaced");
 }
 
-OutputClaim::OutputClaim(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs) {
-  if (outputs.empty()) return;
+// A model directory: "m/" and "m" name the same one; it may exist (a run to
+// resume) but not as a file, and its parents are created.
+static void normalise_directory(NamedPath& out) {
+  if (out.path.empty()) fail(out.flag, "an output directory is required");
+  fs::path dir = fs::path(out.path).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  out.path = dir.string();
+}
+
+static void prepare_directory(const NamedPath& out) {
+  const fs::path dir(out.path);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    fail(out.path, "", out.flag + " names a file, expected a directory to write");
+  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
+  const std::string parent = dir.has_parent_path() ? dir.parent_path().string() : ".";
+  if (!fs::is_directory(parent, ec)) fail(out.path, "", "cannot create its parent directory " + parent);
+  if (access(parent.c_str(), W_OK) != 0) fail(out.path, "", "parent directory " + parent + " is not writable");
+  if (fs::exists(dir, ec) && access(dir.c_str(), W_OK) != 0) fail(out.path, "", "exists and is not writable");
+}
+
+OutputClaim::OutputClaim(const std::vector<NamedPath>& given, const std::vector<NamedPath>& inputs, OutputKind kind) {
+  if (given.empty()) return;
+  std::vector<NamedPath> outputs = given;
+  if (kind == OutputKind::directory)
+    for (auto& out : outputs) normalise_directory(out);
   for (const auto& out : outputs) {
     for (const auto& in : inputs)
       if (!in.path.empty() && same_file(out.path, in.path))
@@ -48,10 +72,12 @@ OutputClaim::OutputClaim(const std::vector<NamedPath>& outputs, const std::vecto
     for (const auto& other : outputs)
       if (&other != &out && same_file(out.path, other.path))
         fail(out.flag, out.path + " is also the " + other.flag + " output");
-    check_writable(out);
+    if (kind == OutputKind::file) check_writable(out);
+    else prepare_directory(out);
   }
   lock_ = OutputLock(outputs.front().path);
-  for (const auto& out : outputs) remove_stale_temporaries(out.path);
+  if (kind == OutputKind::file)
+    for (const auto& out : outputs) remove_stale_temporaries(out.path);
 }
 
 }  // namespace ig

@@ -16,12 +16,19 @@ struct NamedPath {
   std::string path;
 };
 
+// What an output is: a file written whole, or a directory the run fills
+// (a policy model: checkpoints and metadata). A directory output may exist
+// already (a run to resume); its parent directories are created.
+enum class OutputKind { file, directory };
+
 class OutputClaim {
  public:
-  // outputs: the files the run writes (an .h5 and its .json count as two);
-  // the lock is taken on the first. Inputs with an empty path are skipped.
-  // Throws ig::Error naming the option and the file.
-  OutputClaim(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs);
+  // outputs: what the run writes (an .h5 and its .json count as two); the
+  // lock is taken on the first (for a directory, .DIR.lock beside it).
+  // Inputs with an empty path are skipped. Throws ig::Error naming the
+  // option and the path.
+  OutputClaim(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs,
+              OutputKind kind = OutputKind::file);
 
  private:
   OutputLock lock_;

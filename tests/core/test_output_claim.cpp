@@ -56,6 +56,31 @@ TEST(OutputClaim, MissingOrUnwritableDirectoryIsRefused) {
   EXPECT_NE(error_of([&] { ig::OutputClaim c({{"--out", d.string()}}, {}); }).find("names a directory"), std::string::npos);
 }
 
+TEST(OutputClaim, ADirectoryOutputIsCreatedLockedBesideItAndNeverAnInputOrAFile) {
+  const auto d = scratch("model");
+  const std::string model = (d / "runs" / "m").string();
+  {
+    // "m/" and "m" are one directory; its parents are made, it is not.
+    ig::OutputClaim c({{"--out", model + "/"}}, {{"--demos", ""}}, ig::OutputKind::directory);
+    EXPECT_TRUE(fs::is_directory(d / "runs"));
+    EXPECT_TRUE(fs::exists(d / "runs" / ".m.lock"));
+    EXPECT_NE(error_of([&] { ig::OutputClaim c2({{"--out", model}}, {}, ig::OutputKind::directory); })
+                  .find("another infoground run is writing"),
+              std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(d / "runs" / ".m.lock"));
+  fs::create_directories(model);  // an existing model directory is a run to resume
+  EXPECT_EQ(error_of([&] { ig::OutputClaim c({{"--out", model}}, {}, ig::OutputKind::directory); }), "");
+  const std::string demos = (d / "demos.h5").string();
+  std::ofstream(demos) << "precious";
+  const std::string e =
+      error_of([&] { ig::OutputClaim c({{"--out", demos}}, {{"--demos", demos}}, ig::OutputKind::directory); });
+  EXPECT_NE(e.find("is also the --demos input"), std::string::npos) << e;
+  EXPECT_NE(error_of([&] { ig::OutputClaim c({{"--out", demos}}, {}, ig::OutputKind::directory); })
+                .find("names a file, expected a directory"),
+            std::string::npos);
+}
+
 TEST(OutputClaim, ASecondWriterIsRefusedAndTheLockIsGoneAfterwards) {
   const auto d = scratch("twice");
   const std::string out = (d / "keys.json").string();
