@@ -2,6 +2,7 @@
 // environments stepped together (docs/policy.md), written as results.json.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/command.h"
 #include "cli/command_group.h"
@@ -9,6 +10,7 @@
 #include "core/output_claim.h"
 #include "core/progress.h"
 #include "core/runtime.h"
+#include "eval/eval_resume.h"
 #include "eval/policy_results.h"
 #include "eval/rollout.h"
 #include "policy/checkpoint.h"
@@ -85,18 +87,46 @@ void run(const EvalArgs& a) {
   ro.envs = a.envs;
   ro.max_steps = a.max_steps;
   ro.threads = ig::num_threads();
+  // A killed run of this same job left its finished batches: continue after
+  // them (eval/eval_resume.h).
+  const nlohmann::json job = {{"checkpoint", p.meta}, {"split", a.split},  {"episodes", configs.size()},
+                              {"envs", a.envs},       {"max_steps", a.max_steps}, {"seed", a.seed},
+                              {"threads", ro.threads}};
+  const std::string saved_path = ig::eval::resume_path_for(a.out);
+  const auto saved = ig::eval::load_saved_episodes(saved_path, job, configs, a.envs);
+  r.episodes = saved.episodes;
+  const int64_t first = static_cast<int64_t>(saved.episodes.size());
+  if (first > 0)
+    std::printf("policy eval: continuing after episode %lld of %zu (saved by a stopped run)\n",
+                static_cast<long long>(first), configs.size());
   ig::Progress progress("policy eval " + task + " " + a.split, static_cast<int64_t>(configs.size()), "ep");
-  int64_t succeeded = 0, done = 0;
-  r.episodes = ig::eval::run_rollouts(*p.net, task, configs, ro, &r.timing, [&](const ig::eval::EpisodeOutcome& o) {
+  int64_t succeeded = 0;
+  for (const auto& o : r.episodes) succeeded += o.success ? 1 : 0;
+  progress.advance(first);
+  const std::vector<ig::sim::ResetConfig> rest(configs.begin() + first, configs.end());
+  ig::eval::RolloutTiming timing;
+  ig::eval::run_rollouts(*p.net, task, rest, ro, &timing, [&](const ig::eval::EpisodeOutcome& o) {
+    r.episodes.push_back(o);
+    r.episodes.back().index += first;
     succeeded += o.success ? 1 : 0;
-    ++done;
+    const size_t done = r.episodes.size();
+    if (done % static_cast<size_t>(a.envs) == 0 && done < configs.size()) {
+      ig::eval::PolicyResults so_far = r;  // with the time its episodes took
+      so_far.timing = timing;            // this run's, up to this batch (eval/rollout.h)
+      so_far.timing += saved.timing;
+      ig::eval::save_episodes(saved_path, job, so_far);
+    }
     char note[64];
     std::snprintf(note, sizeof note, "success %.1f%%", 100.0 * static_cast<double>(succeeded) / static_cast<double>(done));
     progress.set_note(note);
     progress.advance();
   });
   progress.finish();
+  r.timing = timing;
+  r.timing += saved.timing;
   ig::eval::write_results(a.out, r);
+  std::error_code ec;
+  std::filesystem::remove(saved_path, ec);
   std::string subs;
   for (const auto& [name, rate] : r.subtask_rates()) {
     char b[64];

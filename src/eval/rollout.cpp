@@ -130,6 +130,8 @@ std::vector<EpisodeOutcome> run_rollouts(policy::PolicyNetwork& net, const std::
         if (!opt.stop_when_decided || !decided(out[start + static_cast<size_t>(j)])) still.push_back(j);
       active.swap(still);
     }
+    tm.seconds = since(t_start);
+    if (timing) *timing = tm;  // so far, for a caller that saves its progress
     if (on_episode)
       for (int j = 0; j < n; ++j) on_episode(out[start + static_cast<size_t>(j)]);
   }

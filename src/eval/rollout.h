@@ -42,10 +42,19 @@ struct EpisodeOutcome {
 struct RolloutTiming {
   double seconds = 0, network_seconds = 0, physics_seconds = 0;
   int64_t forwards = 0, env_steps = 0;
+  RolloutTiming& operator+=(const RolloutTiming& o) {
+    seconds += o.seconds, network_seconds += o.network_seconds, physics_seconds += o.physics_seconds;
+    forwards += o.forwards, env_steps += o.env_steps;
+    return *this;
+  }
 };
 
-// Runs every configuration; `on_episode` (may be empty) is called as each
-// episode finishes, in index order within a batch.
+// Runs every configuration in batches of E (configs[0..E), [E..2E), ...);
+// `on_episode` (may be empty) is called as each episode finishes, in index
+// order within a batch, and `timing` already holds the time up to the end
+// of that batch. Outcomes of a batch depend only on its configurations, so
+// running configs[kE..] continues a run stopped after k batches
+// (eval/eval_resume.h).
 std::vector<EpisodeOutcome> run_rollouts(policy::PolicyNetwork& net, const std::string& task,
                                          const std::vector<sim::ResetConfig>& configs, const RolloutOptions& opt,
                                          RolloutTiming* timing = nullptr,

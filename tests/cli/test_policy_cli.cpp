@@ -133,6 +133,46 @@ TEST_F(PolicyCli, KilledTrainingResumesToTheSameWeights) {
   EXPECT_EQ(ig::policy::checkpoint_steps(p("killed")).back(), 40);
 }
 
+// SIGKILL after some batches of episodes (and once before any): the same
+// command continues after the saved batches and ends with the episodes of
+// an uninterrupted run; the saved state is gone afterwards.
+TEST_F(PolicyCli, KilledEvalContinuesToTheSameEpisodes) {
+  const std::string args = "policy eval --model " + p("m") + " --split unseen --episodes 10 --envs 2 --max-steps 60 --out ";
+  ASSERT_EQ(run(args + p("whole.json")).code, 0);
+  const std::string out = p("killed.json"), state = p(".killed.json.resume.json");
+  auto saved = [&] {
+    try {
+      return static_cast<int>(ig::read_json(state).at("results").at("episodes").size());
+    } catch (const std::exception&) {
+      return 0;
+    }
+  };
+  for (const int after : {0, 2, 6}) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execl("/bin/sh", "sh", "-c",
+            (std::string("exec ") + IG_PROGRAM + " --quiet --threads 1 " + args + out + " >/dev/null 2>&1").c_str(),
+            nullptr);
+      _exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline &&
+           (after == 0 ? !fs::exists(p(".killed.json.lock")) : saved() < after))
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_FALSE(fs::exists(out)) << "not killed mid-run (after " << after << ")";
+    EXPECT_GE(saved(), after);
+    EXPECT_EQ(saved() % 2, 0);
+  }
+  const auto r = run(args + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("policy eval: continuing after episode "), std::string::npos) << r.out;
+  EXPECT_EQ(ig::read_json(out)["episodes"], ig::read_json(p("whole.json"))["episodes"]);
+  EXPECT_FALSE(fs::exists(state));
+}
+
 TEST_F(PolicyCli, TrainBadInputs) {
   expect_error(train("--arch gpt --keys " + data.keys + " --out " + p("x")), "--arch", p("x"));
   expect_error(train("--arch cotpc --out " + p("x")), "--keys", p("x"));

@@ -5,10 +5,12 @@
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.h"
 #include "core/json_file.h"
 #include "core/progress.h"
+#include "eval/eval_resume.h"
 #include "eval/policy_results.h"
 #include "eval/rollout.h"
 #include "eval/success_table.h"
@@ -95,6 +97,46 @@ TEST(Rollout, TrainThenEvalEndToEndIsDeterministic) {
     expect_same_outcomes(a, c);
     for (const auto& e : c) EXPECT_EQ(e.steps, 25);
   }
+  fs::remove_all(dir);
+}
+
+// What `policy eval` relies on to continue a killed run: the batches after
+// the first k are the same batches when run alone, and a saved state is
+// used only for the same job and whole batches of the same configurations.
+TEST(Rollout, BatchesRunFromTheirStartEqualTheWholeRunAndSavedStateIsCheckedAgainstItsJob) {
+  const std::string dir = scratch("rollout_resume");
+  auto p = policy::load_policy(trained("dt", dir));
+  const auto configs = seen_configs(p, 6);
+  eval::RolloutOptions o;
+  o.envs = 2;
+  o.max_steps = 20;
+  const auto whole = eval::run_rollouts(*p.net, "PickCube", configs, o);
+  const std::vector<sim::ResetConfig> rest(configs.begin() + 2, configs.end());
+  const auto tail = eval::run_rollouts(*p.net, "PickCube", rest, o);
+  expect_same_outcomes(std::vector<eval::EpisodeOutcome>(whole.begin() + 2, whole.end()), tail);
+
+  const std::string out = dir + "/results.json", state = eval::resume_path_for(out);
+  EXPECT_EQ(state, dir + "/.results.json.resume.json");
+  eval::PolicyResults so_far;
+  so_far.task = "PickCube";
+  so_far.split = "seen";
+  so_far.model.arch = "dt";
+  so_far.episodes.assign(whole.begin(), whole.begin() + 4);
+  so_far.timing.seconds = 3.5;
+  const nlohmann::json job = {{"max_steps", 20}, {"envs", 2}};
+  eval::save_episodes(state, job, so_far);
+  const auto back = eval::load_saved_episodes(state, job, configs, 2);
+  ASSERT_EQ(back.episodes.size(), 4u);
+  expect_same_outcomes(back.episodes, so_far.episodes);
+  EXPECT_EQ(back.timing.seconds, 3.5);
+  EXPECT_TRUE(eval::load_saved_episodes(state, {{"max_steps", 21}, {"envs", 2}}, configs, 2).episodes.empty());
+  EXPECT_TRUE(eval::load_saved_episodes(state, job, configs, 3).episodes.empty());  // not whole batches of 3
+  auto other = configs;
+  other[1].seed += 1;
+  EXPECT_TRUE(eval::load_saved_episodes(state, job, other, 2).episodes.empty());
+  std::ofstream(state) << "{ half";
+  EXPECT_TRUE(eval::load_saved_episodes(state, job, configs, 2).episodes.empty());
+  EXPECT_TRUE(eval::load_saved_episodes(dir + "/none.json", job, configs, 2).episodes.empty());
   fs::remove_all(dir);
 }
 
