@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "clip/clip_model.h"
+#include "clip/model/clip_model.h"
 #include "core/runtime.h"
 
 namespace {

@@ -23,9 +23,9 @@
 #include "core/runtime.h"
 #include "data/demo_file.h"
 #include "data/key_events.h"
-#include "ground/baselines.h"
-#include "ground/grounding_metrics.h"
-#include "ground/ksl_trainer.h"
+#include "ground/baselines/baselines.h"
+#include "ground/evaluation/grounding_metrics.h"
+#include "ground/ksl/ksl_trainer.h"
 #include "sim/recording/recorded_state_scene.h"
 #include "vlm/synthetic_vlm.h"
 

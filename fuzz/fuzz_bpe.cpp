@@ -2,7 +2,7 @@
 // arbitrary bytes (UTF-8 or not).
 #include <string>
 
-#include "clip/bpe_tokenizer.h"
+#include "clip/text/bpe_tokenizer.h"
 #include "core/error.h"
 
 #ifndef IG_SHARED_DIR

@@ -1,7 +1,7 @@
 // Hugging Face CLIP config.json into hf_config_overrides.
 #include <nlohmann/json.hpp>
 
-#include "clip/hf_clip_folder.h"
+#include "clip/weights/hf_clip_folder.h"
 #include "core/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,5 +1,5 @@
 // PNG input into read_png_rgb.
-#include "clip/png_image.h"
+#include "clip/image/png_image.h"
 #include "core/error.h"
 #include "fuzz_input_file.h"
 

@@ -1,5 +1,5 @@
 // Safetensors files (header JSON and data offsets) into read_safetensors.
-#include "clip/safetensors_file.h"
+#include "clip/weights/safetensors_file.h"
 #include "core/error.h"
 #include "fuzz_input_file.h"
 

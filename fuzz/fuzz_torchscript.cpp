@@ -1,6 +1,6 @@
 // TorchScript archives (zip with data.pkl and tensor records) into
 // read_torchscript_archive.
-#include "clip/torchscript_archive.h"
+#include "clip/weights/torchscript_archive.h"
 #include "core/error.h"
 #include "fuzz_input_file.h"
 

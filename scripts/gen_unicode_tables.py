@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Writes src/clip/unicode_tables.cpp: the tables that make the CLIP
+"""Writes src/clip/text/unicode_tables.cpp: the tables that make the CLIP
 tokenizer's text cleaning behave as CPython's does (html.unescape's named
 references, str.lower(), str.isspace()), from the running CPython's own data.
 Run with Debian's CPython 3.11 (/usr/bin/python3), the version the tables
-name:  /usr/bin/python3 scripts/gen_unicode_tables.py > src/clip/unicode_tables.cpp
+name:  /usr/bin/python3 scripts/gen_unicode_tables.py > src/clip/text/unicode_tables.cpp
 
 The tables are constant arrays of plain structs, turned into maps on first
 use: a 2,231-entry std::map initializer list compiles for minutes under the
@@ -40,7 +40,7 @@ def main():
       % (V, unicodedata.unidata_version))
     w("// (the WHATWG HTML5 named character references, with and without the trailing \";\"\n")
     w("// exactly as html.unescape accepts them), str.lower(), str.isspace(). Do not edit by hand.\n")
-    w('#include "clip/unicode_tables.h"\n\nnamespace ig::clip {\n\nnamespace {\n\n')
+    w('#include "clip/text/unicode_tables.h"\n\nnamespace ig::clip {\n\nnamespace {\n\n')
     w("struct Entity {\n  const char* name;\n  const char* utf8;\n};\n\n")
     w("constexpr Entity kEntities[] = {\n")
     for name in sorted(html.entities.html5):

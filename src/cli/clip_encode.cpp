@@ -12,9 +12,9 @@
 
 #include "cli/command.h"
 #include "cli/command_group.h"
-#include "clip/clip_loader.h"
-#include "clip/clip_preprocess.h"
-#include "clip/png_image.h"
+#include "clip/weights/clip_loader.h"
+#include "clip/image/clip_preprocess.h"
+#include "clip/image/png_image.h"
 #include "core/error.h"
 #include "core/runtime.h"
 

@@ -1,16 +1,19 @@
 // `infoground ground`: key states for every trajectory and concept, written
 // as keys.json (docs/format-keys.md). KSL-Net methods (infoground,
-// ksl-vlm-only; docs/ksl-net.md) and every baseline of ground/baselines.h,
+// ksl-vlm-only; docs/ksl-net.md) and every baseline of ground/baselines/baselines.h,
 // dispatched by name. Inputs are validated before any training starts.
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/file_digest.h"
 #include "core/output_claim.h"
 #include "data/dataset_name.h"
-#include "ground/baselines.h"
+#include "ground/baselines/baselines.h"
 #include "ground/keys_file.h"
-#include "ground/ksl_trainer.h"
+#include "ground/ksl/ksl_resume.h"
+#include "ground/ksl/ksl_trainer.h"
 
 namespace {
 
@@ -62,6 +65,16 @@ void run(GroundArgs a) {
   const ig::GroundingInput in = ig::load_grounding_input(a.demos, a.concepts, a.scores);
   ig::Keys keys;
   if (ksl) {
+    // Training saves its state beside the output and continues it after a
+    // kill (ground/ksl/ksl_resume.h). The inputs are named by digest: the
+    // demos' .json carries the pair id its .h5 is checked against.
+    go.resume_dir = ig::ground::ksl_resume_dir_for(a.out);
+    for (const auto& [name, path] : {std::pair<const char*, std::string>{"demos", ig::demo_json_path(a.demos)},
+                                     {"concepts", a.concepts},
+                                     {"scores", a.scores}}) {
+      const ig::FileDigest d = ig::file_digest(path, name);
+      go.resume_inputs[name] = {{"bytes", d.bytes}, {"crc32", d.crc}};
+    }
     keys = ig::ground::ground_ksl(a.method, in, go);
   } else {
     a.baseline.logit_scale = a.logit_scale;
@@ -78,6 +91,10 @@ void run(GroundArgs a) {
     t.erase("seconds_per_epoch");
   }
   ig::write_keys(a.out, keys);
+  if (!go.resume_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::remove_all(go.resume_dir, ec);
+  }
   std::printf("%s: %lld trajectories x %d concepts -> %s", a.method.c_str(), static_cast<long long>(keys.N()),
               keys.K(), a.out.c_str());
   if (keys.parameters.contains("training")) {

@@ -7,8 +7,8 @@
 #include "concepts/concept_spec.h"
 #include "core/error.h"
 #include "data/demo_file.h"
-#include "ground/grounding_metrics.h"
-#include "ground/key_truth.h"
+#include "ground/evaluation/grounding_metrics.h"
+#include "ground/evaluation/key_truth.h"
 #include "ground/keys_file.h"
 
 namespace {

@@ -4,9 +4,9 @@
 
 #include <filesystem>
 
-#include "clip/clip_frames.h"
-#include "clip/clip_preprocess.h"
-#include "clip/safetensors_file.h"
+#include "clip/image/clip_frames.h"
+#include "clip/image/clip_preprocess.h"
+#include "clip/weights/safetensors_file.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"

@@ -18,7 +18,7 @@
 // interrupted run continues where it stopped.
 #include <string>
 
-#include "clip/clip_loader.h"
+#include "clip/weights/clip_loader.h"
 #include "clip/clip_provider.h"
 
 namespace ig::clip {

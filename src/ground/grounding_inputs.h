@@ -1,6 +1,6 @@
 #pragma once
 // From what `ground` loaded (demos + concept spec + validated scores,
-// ground/baselines.h GroundingInput) to KSL-Net's tensors:
+// ground/baselines/baselines.h GroundingInput) to KSL-Net's tensors:
 //   states      each episode's obs [T_i+1, S];
 //   f^c         vlm/compatibility.h over each trajectory's own frames, with
 //               the logit scale τ given (or the scores file's own);
@@ -9,7 +9,7 @@
 //   e_k         the mean over the M paraphrases of the text embeddings when
 //               the scores file has them, else a fixed one-hot of k.
 // Then standardised and length-normalised by trajectory_features.
-#include "ground/baselines.h"
+#include "ground/baselines/baselines.h"
 #include "ground/trajectory_features.h"
 
 namespace ig::ground {

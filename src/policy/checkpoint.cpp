@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/file_digest.h"
 #include "core/json_file.h"
+#include "nn/training_archive.h"
 
 namespace fs = std::filesystem;
 
@@ -37,20 +38,7 @@ void save_checkpoint(const std::string& dir, PolicyNetwork& net, torch::optim::O
   ensure_writable_dir(dir);
   const int64_t step = meta.at("step").get<int64_t>();
   const std::string weights = path_in(dir, checkpoint_weights_name(step));
-  {
-    AtomicFile out(weights);
-    torch::serialize::OutputArchive root, model, optim;
-    net.module().save(model);
-    root.write("model", model);
-    if (optimizer) {
-      optimizer->save(optim);
-      root.write("optimizer", optim);
-      root.write("torch_rng", at::detail::getDefaultCPUGenerator().get_state());
-    }
-    root.save_to(out.temp_path());
-    out.commit();
-  }
-  const FileDigest d = file_digest(weights, "weights");
+  const FileDigest d = ig::nn::save_training_archive(weights, net.module(), optimizer);
   meta["version"] = kCheckpointVersion;
   meta["kind"] = "policy-checkpoint";
   meta["weights"] = checkpoint_weights_name(step);
@@ -95,26 +83,9 @@ std::vector<int64_t> checkpoint_steps(const std::string& dir) {
 void load_checkpoint(const std::string& dir, const nlohmann::json& meta, PolicyNetwork& net,
                      torch::optim::Optimizer* optimizer) {
   const std::string weights = path_in(dir, meta.at("weights").get<std::string>());
-  if (!fs::exists(weights)) fail(weights, "weights", "missing (the checkpoint's metadata names it)");
-  check_file_digest(weights, "weights", {meta.at("weights_bytes").get<int64_t>(), meta.at("weights_crc32").get<uint32_t>()},
-                    "the metadata");
-  try {
-    torch::serialize::InputArchive root, model;
-    root.load_from(weights);
-    root.read("model", model);
-    net.module().load(model);
-    if (optimizer) {
-      torch::serialize::InputArchive optim;
-      root.read("optimizer", optim);
-      optimizer->load(optim);
-      torch::Tensor rng;
-      root.read("torch_rng", rng);
-      at::Generator gen = at::detail::getDefaultCPUGenerator();  // a handle on the global generator
-      gen.set_state(rng);
-    }
-  } catch (const c10::Error& e) {
-    fail(weights, "weights", std::string("LibTorch cannot read it: ") + e.what_without_backtrace());
-  }
+  ig::nn::load_training_archive(weights, "weights",
+                            {meta.at("weights_bytes").get<int64_t>(), meta.at("weights_crc32").get<uint32_t>()},
+                            "the metadata", net.module(), optimizer);
 }
 
 LoadedPolicy load_policy(const std::string& dir, int64_t step) {

@@ -8,7 +8,7 @@
 #include "core/seeded_random.h"
 #include "data/demo_file.h"
 #include "ground/keys_file.h"
-#include "sim/tasks/faucet_models.h"
+#include "sim/tasks/episode_faucet.h"
 
 namespace ig::policy {
 
@@ -33,12 +33,12 @@ std::vector<int64_t> choose_demos(int64_t total, int64_t num, uint64_t seed, con
 
 namespace {
 
-// TurnFaucet episodes are balanced over faucet models: the model is named
-// in reset_kwargs, or else follows from the seed (sim/tasks/faucet_models.h).
+// TurnFaucet episodes are balanced over faucet models, by the task's own
+// rule for which model an episode used (sim/tasks/episode_faucet.h).
 std::string faucet_group(const nlohmann::json& episode) {
-  const auto& kw = episode.value("reset_kwargs", nlohmann::json::object());
-  if (kw.contains("model_id") && kw["model_id"].is_string()) return kw["model_id"].get<std::string>();
-  return sim::faucet_model_for_seed(episode.value("episode_seed", uint64_t{0}));
+  return sim::faucet_model_of_reset(episode.value("reset_kwargs", nlohmann::json::object()),
+                                    episode.value("episode_seed", uint64_t{0}), "demos: episodes[].reset_kwargs")
+      .id;
 }
 
 void check_keys_match(const Keys& keys, const DemoReader& demos, const std::string& keys_path) {

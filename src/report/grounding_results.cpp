@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "core/error.h"
-#include "ground/key_truth.h"
+#include "ground/evaluation/key_truth.h"
 
 namespace ig::report {
 

@@ -1,7 +1,7 @@
 #pragma once
 // What the report knows about the groundings it compares: each keys file
 // with its grounding error, computed by exactly the code behind
-// `ground-eval` (ground/key_truth.h, ground/grounding_metrics.h), and the
+// `ground-eval` (ground/evaluation/key_truth.h, ground/evaluation/grounding_metrics.h), and the
 // ground truth they are measured against.
 #include <cstdint>
 #include <string>
@@ -9,7 +9,7 @@
 
 #include "concepts/concept_spec.h"
 #include "data/demo_file.h"
-#include "ground/grounding_metrics.h"
+#include "ground/evaluation/grounding_metrics.h"
 #include "ground/keys_file.h"
 
 namespace ig::report {

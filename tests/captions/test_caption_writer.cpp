@@ -12,7 +12,7 @@
 #include "caption_demos.h"
 #include "captions/caption_writer.h"
 #include "captions/phrasings.h"
-#include "clip/bpe_tokenizer.h"
+#include "clip/text/bpe_tokenizer.h"
 
 namespace {
 

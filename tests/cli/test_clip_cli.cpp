@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "clip/safetensors_file.h"
+#include "clip/weights/safetensors_file.h"
 #include "program_run.h"
 #include "vlm/scores_file.h"
 

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "../vlm/toy_demos.h"
-#include "ground/key_refinement.h"
+#include "ground/ksl/key_refinement.h"
 #include "ground/keys_file.h"
 #include "program_run.h"
 

@@ -215,6 +215,51 @@ TEST(Reliability, FullDiskIsOneLineAndNoCrash) {
   for (const auto& n : left) EXPECT_EQ(n.find(kDemoName), std::string::npos) << n;  // no final file
 }
 
+// `ground` (KSL-Net training) killed before any state is saved and twice
+// after: the same command continues after the saved epochs and writes the
+// bytes of an uninterrupted run; its state is gone afterwards.
+TEST(Reliability, GroundContinuesKslTrainingAfterSigkill) {
+  GroundInputs in("ground_resume");
+  const std::string args = in.ground(in / "keys.json", "--epochs 400");
+  ASSERT_EQ(in.run(in.ground(in / "ref.json", "--epochs 400")).code, 0);
+  const std::string state = in / ".keys.json.resume/state.json";
+  auto saved = [&] {
+    try {
+      return ig::read_json(state).at("epochs_done").get<int>();
+    } catch (const std::exception&) {
+      return 0;
+    }
+  };
+  for (const int after : {0, 100, 250}) {
+    const pid_t pid = in.start(args, in / "kill.err");
+    const bool reached = wait_for([&] { return after == 0 ? fs::exists(in / ".keys.json.lock") : saved() >= after; });
+    kill(pid, SIGKILL);
+    wait_exit(pid);
+    EXPECT_TRUE(reached) << after;
+    ASSERT_FALSE(fs::exists(in / "keys.json")) << "not killed mid-run (after " << after << " epochs)";
+  }
+  EXPECT_GE(saved(), 250);
+  const CliRun r = in.run(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("ground: continuing KSL-Net training after epoch "), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(in / "keys.json"), slurp(in / "ref.json"));
+  EXPECT_FALSE(fs::exists(in / ".keys.json.resume"));
+  // A saved state of another job (other epochs) is not used.
+  const pid_t pid = in.start(in.ground(in / "other.json", "--epochs 400"), in / "kill.err");
+  wait_for([&] {
+    try {
+      return ig::read_json(in / ".other.json.resume/state.json").at("epochs_done").get<int>() >= 100;
+    } catch (const std::exception&) {
+      return false;
+    }
+  });
+  kill(pid, SIGKILL);
+  wait_exit(pid);
+  const CliRun o = in.run(in.ground(in / "other.json", "--epochs 401"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(o.out.find("continuing"), std::string::npos) << o.out;
+}
+
 // SIGKILL at several moments: before anything is saved, after some parts,
 // while the final file is being written; the same command then finishes
 // with the bytes of an uninterrupted run.

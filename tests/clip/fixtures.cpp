@@ -1,6 +1,6 @@
 #include "fixtures.h"
 
-#include "clip/bpe_tokenizer.h"
+#include "clip/text/bpe_tokenizer.h"
 
 #include <zlib.h>
 

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "clip/bpe_tokenizer.h"
-#include "clip/text_cleaning.h"
+#include "clip/text/bpe_tokenizer.h"
+#include "clip/text/text_cleaning.h"
 #include "core/error.h"
 #include "fixtures.h"
 

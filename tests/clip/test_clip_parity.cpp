@@ -10,8 +10,8 @@
 
 #include <filesystem>
 
-#include "clip/clip_loader.h"
-#include "clip/safetensors_file.h"
+#include "clip/weights/clip_loader.h"
+#include "clip/weights/safetensors_file.h"
 #include "core/error.h"
 #include "fixtures.h"
 

@@ -3,9 +3,9 @@
 // normalised tensors bit-exactly.
 #include <gtest/gtest.h>
 
-#include "clip/clip_preprocess.h"
-#include "clip/png_image.h"
-#include "clip/safetensors_file.h"
+#include "clip/image/clip_preprocess.h"
+#include "clip/image/png_image.h"
+#include "clip/weights/safetensors_file.h"
 #include "core/error.h"
 #include "fixtures.h"
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "../vlm/toy_demos.h"
-#include "clip/clip_preprocess.h"
+#include "clip/image/clip_preprocess.h"
 #include "clip/clip_scorer.h"
 #include "core/error.h"
 #include "core/progress.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "ground/baselines.h"
+#include "ground/baselines/baselines.h"
 #include "vlm/synthetic_vlm.h"
 #include "../vlm/toy_demos.h"
 

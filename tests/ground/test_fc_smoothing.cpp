@@ -1,9 +1,9 @@
-// Annealed f^c smoothing (ground/fc_smoothing.h) against hand-computed
+// Annealed f^c smoothing (ground/ksl/fc_smoothing.h) against hand-computed
 // values: a normalised Gaussian convolution that leaves padding at 0 and
 // rows at mean 1, and a linear σ schedule.
 #include <gtest/gtest.h>
 
-#include "ground/fc_smoothing.h"
+#include "ground/ksl/fc_smoothing.h"
 
 using namespace ig::ground;
 

@@ -1,11 +1,11 @@
 // The refinement of interpolated KSL-Net keys inside their normalised frame's
-// span (ground/key_refinement.h), on hand-made f^c rows.
+// span (ground/ksl/key_refinement.h), on hand-made f^c rows.
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "data/array.h"
-#include "ground/key_refinement.h"
+#include "ground/ksl/key_refinement.h"
 
 namespace {
 

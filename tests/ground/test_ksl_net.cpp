@@ -4,7 +4,7 @@
 // (Q+P+3)xT input whose embedding channels extend into the padding.
 #include <gtest/gtest.h>
 
-#include "ground/ksl_net.h"
+#include "ground/ksl/ksl_net.h"
 
 using namespace ig::ground;
 

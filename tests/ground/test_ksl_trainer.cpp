@@ -11,7 +11,7 @@
 #include "core/progress.h"
 #include "core/runtime.h"
 #include "data/length_normalize.h"
-#include "ground/ksl_trainer.h"
+#include "ground/ksl/ksl_trainer.h"
 #include "test_ksl_planted.h"
 
 using namespace ig::ground;

@@ -5,12 +5,12 @@
 
 #include <functional>
 
-#include "ground/fc_smoothing.h"
-#include "ground/loss_compat.h"
-#include "ground/loss_entropy.h"
-#include "ground/loss_infoboost.h"
-#include "ground/loss_order.h"
-#include "ground/soft_index.h"
+#include "ground/ksl/fc_smoothing.h"
+#include "ground/losses/loss_compat.h"
+#include "ground/losses/loss_entropy.h"
+#include "ground/losses/loss_infoboost.h"
+#include "ground/losses/loss_order.h"
+#include "ground/ksl/soft_index.h"
 
 using namespace ig::ground;
 

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "ground/loss_compat.h"
-#include "ground/loss_entropy.h"
-#include "ground/loss_infoboost.h"
-#include "ground/loss_order.h"
+#include "ground/losses/loss_compat.h"
+#include "ground/losses/loss_entropy.h"
+#include "ground/losses/loss_infoboost.h"
+#include "ground/losses/loss_order.h"
 
 using namespace ig::ground;
 

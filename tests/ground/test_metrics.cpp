@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "ground/grounding_metrics.h"
+#include "ground/evaluation/grounding_metrics.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 // The stuck-concept check: keys that sit where f^c is nearly zero.
 #include <gtest/gtest.h>
 
-#include "ground/off_peak_keys.h"
+#include "ground/ksl/off_peak_keys.h"
 
 using namespace ig::ground;
 

@@ -2,7 +2,7 @@
 // hand-computed values, including the gradient w.r.t. the time.
 #include <gtest/gtest.h>
 
-#include "ground/soft_index.h"
+#include "ground/ksl/soft_index.h"
 
 using namespace ig::ground;
 

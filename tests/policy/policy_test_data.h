@@ -1,7 +1,7 @@
 #pragma once
 // Real inputs for the policy tests, made once per test program: a few
 // PickCube demonstrations from the scripted experts (sim) and their oracle
-// keys (the concept spec's events, ground/baselines.h), under the build tree.
+// keys (the concept spec's events, ground/baselines/baselines.h), under the build tree.
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "ground/baselines.h"
+#include "ground/baselines/baselines.h"
 #include "ground/keys_file.h"
 #include "sim/recording/demo_generation.h"
 

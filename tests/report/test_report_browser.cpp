@@ -21,7 +21,7 @@
 #include "../vlm/toy_demos.h"
 #include "concepts/concept_spec.h"
 #include "data/demo_file.h"
-#include "ground/key_truth.h"
+#include "ground/evaluation/key_truth.h"
 #include "ground/keys_file.h"
 #include "policy_runs.h"
 

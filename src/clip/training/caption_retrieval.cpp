@@ -3,7 +3,7 @@
 #include <map>
 
 #include "captions/episode_captioner.h"
-#include "clip/clip_frames.h"
+#include "clip/image/clip_frames.h"
 #include "clip/clip_scorer.h"
 #include "clip/training/training_set.h"
 #include "core/error.h"

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/file_digest.h"
 #include "core/json_file.h"
+#include "nn/training_archive.h"
 
 namespace fs = std::filesystem;
 
@@ -24,18 +25,7 @@ void save_train_checkpoint(const std::string& dir, ClipModelImpl& model, torch::
                            nlohmann::json meta) {
   ensure_writable_dir(dir);
   const std::string weights = (fs::path(dir) / kWeights).string();
-  {
-    AtomicFile out(weights);
-    torch::serialize::OutputArchive root, m, o;
-    model.save(m);
-    optimizer.save(o);
-    root.write("model", m);
-    root.write("optimizer", o);
-    root.write("torch_rng", at::detail::getDefaultCPUGenerator().get_state());
-    root.save_to(out.temp_path());
-    out.commit();
-  }
-  const FileDigest d = file_digest(weights, "checkpoint");
+  const FileDigest d = ig::nn::save_training_archive(weights, model, &optimizer);
   meta["kind"] = "clip-train-checkpoint";
   meta["version"] = 1;
   meta["weights_bytes"] = d.bytes;
@@ -56,24 +46,9 @@ nlohmann::json read_train_checkpoint_meta(const std::string& dir) {
 
 void load_train_checkpoint(const std::string& dir, const nlohmann::json& meta, ClipModelImpl& model,
                            torch::optim::Optimizer& optimizer) {
-  const std::string weights = (fs::path(dir) / kWeights).string();
-  if (!fs::exists(weights)) fail(weights, "checkpoint", "missing (checkpoint.json names it)");
-  check_file_digest(weights, "checkpoint",
-                    {meta.at("weights_bytes").get<int64_t>(), meta.at("weights_crc32").get<uint32_t>()}, "checkpoint.json");
-  try {
-    torch::serialize::InputArchive root, m, o;
-    root.load_from(weights);
-    root.read("model", m);
-    model.torch::nn::Module::load(m);
-    root.read("optimizer", o);
-    optimizer.load(o);
-    torch::Tensor rng;
-    root.read("torch_rng", rng);
-    at::Generator gen = at::detail::getDefaultCPUGenerator();
-    gen.set_state(rng);
-  } catch (const c10::Error& e) {
-    fail(weights, "checkpoint", std::string("LibTorch cannot read it: ") + e.what_without_backtrace());
-  }
+  ig::nn::load_training_archive((fs::path(dir) / kWeights).string(), "checkpoint",
+                            {meta.at("weights_bytes").get<int64_t>(), meta.at("weights_crc32").get<uint32_t>()},
+                            "checkpoint.json", model, &optimizer);
 }
 
 }  // namespace ig::clip

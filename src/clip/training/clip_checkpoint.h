@@ -11,7 +11,7 @@
 #include <string>
 #include <torch/torch.h>
 
-#include "clip/clip_model.h"
+#include "clip/model/clip_model.h"
 
 namespace ig::clip {
 

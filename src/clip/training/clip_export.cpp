@@ -1,6 +1,6 @@
 #include "clip/training/clip_export.h"
 
-#include "clip/safetensors_file.h"
+#include "clip/weights/safetensors_file.h"
 
 namespace ig::clip {
 

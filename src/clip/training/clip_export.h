@@ -8,7 +8,7 @@
 #include <map>
 #include <string>
 
-#include "clip/clip_model.h"
+#include "clip/model/clip_model.h"
 
 namespace ig::clip {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "clip/vision_transformer.h"
+#include "clip/model/vision_transformer.h"
 
 namespace ig::clip {
 

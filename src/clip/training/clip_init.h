@@ -7,7 +7,7 @@
 // applied to both towers' transformers; LayerNorms 1 / 0, attention biases
 // 0, other biases and conv1 LibTorch's defaults. Draws from torch's global
 // generator (seed it first). Leaves every parameter requiring gradients.
-#include "clip/clip_model.h"
+#include "clip/model/clip_model.h"
 
 namespace ig::clip {
 

@@ -10,9 +10,9 @@
 #include <numeric>
 #include <random>
 
-#include "clip/bpe_tokenizer.h"
-#include "clip/clip_loader.h"
-#include "clip/clip_preprocess.h"
+#include "clip/text/bpe_tokenizer.h"
+#include "clip/weights/clip_loader.h"
+#include "clip/image/clip_preprocess.h"
 #include "clip/training/clip_checkpoint.h"
 #include "clip/training/clip_export.h"
 #include "clip/training/clip_init.h"

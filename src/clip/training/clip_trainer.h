@@ -13,7 +13,7 @@
 // and ends with the file an uninterrupted run writes. A checkpoint of a
 // different run (configuration, inputs, threads) is an ig::Error naming
 // the first field that differs.
-#include "clip/clip_model.h"
+#include "clip/model/clip_model.h"
 #include "clip/training/clip_train.h"
 
 namespace ig::clip {

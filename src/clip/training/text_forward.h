@@ -8,7 +8,7 @@
 // differ), which the tests check.
 #include <torch/torch.h>
 
-#include "clip/clip_model.h"
+#include "clip/model/clip_model.h"
 
 namespace ig::clip {
 

@@ -5,8 +5,8 @@
 #include <thread>
 
 #include "captions/episode_captioner.h"
-#include "clip/clip_frames.h"
-#include "clip/clip_preprocess.h"
+#include "clip/image/clip_frames.h"
+#include "clip/image/clip_preprocess.h"
 #include "core/error.h"
 #include "core/seeded_random.h"
 #include "data/demo_file.h"

@@ -13,8 +13,6 @@ namespace {
 enum Phase { kStart, kAbovePeg, kAligned, kGrasped, kTipAligned, kInserted };
 constexpr double kInsertedDepth = 0.01;  // head past the entrance for "inserted"
 constexpr double kFinalHeadX = 0.01;     // push the head to this hole-frame x (success at -0.015)
-
-double norm3(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 }  // namespace
 
 std::vector<std::string> PegInsertionExpert::names() {
