@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/paths.h"
 
 namespace fs = std::filesystem;
 
@@ -29,7 +30,7 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   const std::string d = dir.empty() ? "." : dir;
   if (!fs::is_directory(d)) fail(target_, "", "output directory " + d + " does not exist");
   if (access(d.c_str(), W_OK) != 0) fail(target_, "", "output directory " + d + " is not writable");
-  temp_ = (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(getpid()))).string();
+  temp_ = hidden_beside(target_, ".tmp." + std::to_string(getpid()));
   remove_ = std::make_unique<RemoveOnInterrupt>(temp_);
 }
 

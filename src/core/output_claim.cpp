@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/paths.h"
 
 namespace fs = std::filesystem;
 
@@ -20,7 +21,7 @@ bool same_file(const std::string& a, const std::string& b) {
 void remove_stale_temporaries(const std::string& target) {
   const fs::path p(target);
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  const std::string prefix = "." + p.filename().string() + ".tmp.";
+  const std::string prefix = fs::path(hidden_beside(target, ".tmp.")).filename().string();  // AtomicFile's names
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove(e.path(), ec);

@@ -10,15 +10,13 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/paths.h"
 
 namespace fs = std::filesystem;
 
 namespace ig {
 
-std::string lock_path_for(const std::string& target) {
-  const fs::path p(target);
-  return (p.parent_path() / ("." + p.filename().string() + ".lock")).string();
-}
+std::string lock_path_for(const std::string& target) { return hidden_beside(target, ".lock"); }
 
 static std::string read_pid(int fd) {
   char buf[32] = {};

@@ -1,6 +1,7 @@
 #include "core/paths.h"
 
 #include <cstdlib>
+#include <filesystem>
 
 #ifndef IG_DATA_DIR
 #error "IG_DATA_DIR must be defined by CMake"
@@ -14,5 +15,10 @@ std::string data_dir() {
 }
 
 std::string data_path(const std::string& relative) { return data_dir() + "/" + relative; }
+
+std::string hidden_beside(const std::string& target, const std::string& suffix) {
+  const std::filesystem::path p(target);
+  return (p.parent_path() / ("." + p.filename().string() + suffix)).string();
+}
 
 }  // namespace ig

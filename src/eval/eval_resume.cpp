@@ -4,15 +4,13 @@
 
 #include "core/error.h"
 #include "core/json_file.h"
+#include "core/paths.h"
 
 namespace fs = std::filesystem;
 
 namespace ig::eval {
 
-std::string resume_path_for(const std::string& results_path) {
-  const fs::path p(results_path);
-  return (p.parent_path() / ("." + p.filename().string() + ".resume.json")).string();
-}
+std::string resume_path_for(const std::string& results_path) { return hidden_beside(results_path, ".resume.json"); }
 
 SavedEpisodes load_saved_episodes(const std::string& path, const nlohmann::json& job,
                                   const std::vector<sim::ResetConfig>& configs, int64_t batch) {

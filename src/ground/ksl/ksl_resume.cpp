@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/file_digest.h"
 #include "core/json_file.h"
+#include "core/paths.h"
 #include "nn/training_archive.h"
 
 namespace fs = std::filesystem;
@@ -42,10 +43,7 @@ EpochLog epoch_log(const nlohmann::json& j) {
 
 }  // namespace
 
-std::string ksl_resume_dir_for(const std::string& keys_path) {
-  const fs::path p(keys_path);
-  return (p.parent_path() / ("." + p.filename().string() + ".resume")).string();
-}
+std::string ksl_resume_dir_for(const std::string& keys_path) { return hidden_beside(keys_path, ".resume"); }
 
 void save_ksl_state(const KslResume& r, const KslTrainingState& s, torch::nn::Module& net,
                     torch::optim::Optimizer& opt) {

@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_file.h"
+#include "core/paths.h"
 #include "data/demo_file.h"
 
 namespace fs = std::filesystem;
@@ -14,8 +15,7 @@ namespace fs = std::filesystem;
 namespace ig::sim {
 
 GenerationState::GenerationState(const std::string& output_h5, const nlohmann::json& job) {
-  const fs::path out(output_h5);
-  dir_ = (out.parent_path() / ("." + out.filename().string() + ".resume")).string();
+  dir_ = hidden_beside(output_h5, ".resume");
   const std::string job_path = (fs::path(dir_) / "job.json").string();
   std::error_code ec;
   bool same_job = false;
