@@ -138,7 +138,9 @@ void setup(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--fc-smooth-until", o.fc_smooth_until, "share of epochs over which the smoothing narrows to 0")
       ->capture_default_str();
-  sub->add_option("--info-estimator", a->info_estimator, "information boost estimator: marginal (Eq. 7) or difference")
+  sub->add_option("--info-estimator", a->info_estimator,
+                  "information boost estimator: marginal (Eq. 7), difference, or consensus (the spread of the "
+                  "states at the keys, aligning them across demos; docs/ksl-net.md)")
       ->capture_default_str();
   sub->add_option("--refine", a->refine,
                   "after inference: none, cell (each key moves to the f^c peak within the own frames its "

@@ -69,6 +69,25 @@ TEST_F(LossGradients, InfoboostDifference) {
             1e-5);
 }
 
+TEST_F(LossGradients, InfoboostConsensus) {
+  // Its gradient is that of the spread at t − mean(t) + c with c held at the
+  // evaluation point's mean (the common shift carries no gradient).
+  auto s = torch::randn({3, 7, 4}, torch::kDouble);
+  const auto c = soft_index(torch::softmax(logits.to(torch::kDouble), -1)).mean(0, true).detach();
+  auto consensus = [&](auto&, auto& t) { return loss_infoboost(s, t, 0.5, 1.5, InfoEstimator::Consensus); };
+  auto pinned = [&](auto&, auto& t) { return batch_state_variance(s, t - t.mean(0, true) + c); };
+  EXPECT_LT(check_gradient(pinned, logits), 1e-5);
+  // The same analytic gradient as the pinned form (checked above against finite differences).
+  auto z = logits.to(torch::kDouble).detach().requires_grad_(true);
+  auto t = soft_index(torch::softmax(z, -1));
+  consensus(z, t).backward();
+  auto g1 = z.grad().clone();
+  z.grad().zero_();
+  auto t2 = soft_index(torch::softmax(z, -1));
+  pinned(z, t2).backward();
+  EXPECT_TRUE(torch::allclose(g1, z.grad(), 1e-9, 1e-12));
+}
+
 TEST_F(LossGradients, CompatOnSmoothedFc) {
   // The annealed smoothing changes what comp reads, not how its gradient flows.
   auto fc = torch::rand({3, 2, 7}, torch::kDouble) * 3;

@@ -84,8 +84,23 @@ TEST(LossInfoboost, DifferenceEstimatorIsTheSpreadOfTheStepToTheKey) {
   EXPECT_NEAR(loss_infoboost(s, t2, 1.0, 2.0, InfoEstimator::Difference).item<float>(), 0.25f - 0.5625f, 1e-6);
 }
 
+TEST(LossInfoboost, ConsensusIsTheSpreadAtTheKeysAndCannotShiftThemAll) {
+  // One dim. traj 0 = 0,1,2,3; traj 1 = 0,2,4,6; keys at 1 and 2.
+  // s(1) = 1, s(2) = 4: var 2.25 (Δt, Δt' unused).
+  auto s = torch::tensor({0.f, 1.f, 2.f, 3.f, 0.f, 2.f, 4.f, 6.f}).view({2, 4, 1});
+  auto t_hat = torch::tensor({1.f, 2.f}).view({2, 1}).requires_grad_(true);
+  auto loss = loss_infoboost(s, t_hat, 1.0, 2.0, InfoEstimator::Consensus);
+  EXPECT_NEAR(loss.item<float>(), 2.25f, 1e-6);
+  loss.backward();
+  // d var / d t_i = (s_i - mean) * s'_i: traj 0 (1 - 2.5) * 1 = -1.5, traj 1 (4 - 2.5) * 2 = 3;
+  // minus their mean 0.75: -2.25 and +2.25 (they sum to 0: no common shift).
+  EXPECT_NEAR(t_hat.grad()[0][0].item<float>(), -2.25f, 1e-5);
+  EXPECT_NEAR(t_hat.grad()[1][0].item<float>(), 2.25f, 1e-5);
+}
+
 TEST(LossInfoboost, EstimatorNames) {
   EXPECT_EQ(parse_info_estimator("difference"), InfoEstimator::Difference);
+  EXPECT_EQ(info_estimator_name(parse_info_estimator("consensus")), "consensus");
   EXPECT_EQ(info_estimator_name(parse_info_estimator("marginal")), "marginal");
   EXPECT_THROW(parse_info_estimator("ridge"), std::exception);
 }

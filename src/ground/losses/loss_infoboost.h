@@ -20,15 +20,24 @@
 //               Gaussian random-walk model: Var_i [s(t̂ − Δt) − s(t̂)], the
 //               spread of the path that led to the key state rather than of
 //               where it happened.
+//   Consensus   not a boost: Σ_k mean_d Var_i s(t̂_k^i), the spread of the
+//               states at the keys themselves, with the batch's common shift
+//               of each concept's keys taken out of the gradient (t̂ − mean_i
+//               t̂ + stop-gradient(mean_i t̂)), so it can only align the
+//               trajectories' keys with one another, never move them all
+//               (Δt and Δt' are unused). Why: read per trajectory, Eq. 7's
+//               −Var s(t̂ − Δt') term rewards keys that disagree, and on our
+//               demos the boost's minimum is 2-8 frames off the keys
+//               (docs/ksl-net.md, "Why the boost does not point at our keys").
 #include <torch/torch.h>
 
 #include <string>
 
 namespace ig::ground {
 
-enum class InfoEstimator { Marginal, Difference };
+enum class InfoEstimator { Marginal, Difference, Consensus };
 
-// "marginal" | "difference"; anything else -> ig::Error naming --info-estimator.
+// "marginal" | "difference" | "consensus"; anything else -> ig::Error naming --info-estimator.
 InfoEstimator parse_info_estimator(const std::string& name);
 std::string info_estimator_name(InfoEstimator e);
 
