@@ -180,7 +180,7 @@ Score evaluate(const TaskData& d, const Keys& k, double seconds) {
 // A method name is a method, optionally followed by ":" and comma-separated
 // KSL-Net settings: `paper` (the paper's exact form, ksl_trainer.h
 // paper_variant), head=conv|mlp, length=own|interpolate, smooth=<σ_0 share>,
-// until=<share>, est=marginal|difference, li=<λ_i>, dt=, dt2=, epochs=,
+// until=<share>, est=marginal|difference|consensus, li=<λ_i>, warm=<share>, dt=, dt2=, epochs=,
 // tau=<f^c logit scale>, refine=cell|none. "@tau<X>" is short for tau=X. Plain "infoground"
 // and "ksl-vlm-only" run the defaults.
 struct MethodSpec {
@@ -215,6 +215,7 @@ MethodSpec parse_method(const std::string& name, const ground::KslTrainOptions& 
     else if (k == "until") o.fc_smooth_until = std::stod(v);
     else if (k == "est") o.info_estimator = ground::parse_info_estimator(v);
     else if (k == "li") o.lambda_info = std::stod(v);
+    else if (k == "warm") o.warm_start = std::stod(v);
     else if (k == "dt") o.dt = std::stod(v);
     else if (k == "dt2") o.dt2 = std::stod(v);
     else if (k == "epochs") o.epochs = std::stoll(v);

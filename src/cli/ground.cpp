@@ -142,6 +142,9 @@ void setup(CLI::App& app) {
                   "information boost estimator: marginal (Eq. 7), difference, or consensus (the spread of the "
                   "states at the keys, aligning them across demos; docs/ksl-net.md)")
       ->capture_default_str();
+  sub->add_option("--warm-start", o.warm_start,
+                  "share of the epochs at the start that fit p to f^c alone (cross-entropy; 0: off, the paper)")
+      ->capture_default_str();
   sub->add_option("--refine", a->refine,
                   "after inference: none, cell (each key moves to the f^c peak within the own frames its "
                   "normalised frame spans; helps at low VLM noise, costs a little at medium and high), or auto "

@@ -112,6 +112,35 @@ TEST(KslTrainer, AnnealedSmoothingUnsticksSharpFc) {
   EXPECT_LT(mae_smooth, mae_plain + 0.2);
 }
 
+// The warm start reaches the same sharp peaks without smoothing: its
+// cross-entropy has a gradient wherever the key starts.
+TEST(KslTrainer, WarmStartFindsSharpFcPeaks) {
+  ig::Progress::set_quiet(true);
+  ig::set_num_threads(1);
+  auto prob = planted::make(30, 3, 5, /*lookalike_share=*/0.0);
+  for (size_t i = 0; i < prob.raw.fc.size(); ++i) {
+    auto& fc = prob.raw.fc[i];
+    for (int64_t k = 0; k < fc.dim(0); ++k)
+      for (int64_t t = 0; t < fc.dim(1); ++t)
+        fc.at(k, t) = static_cast<float>(std::exp(-0.5 * std::pow((t - prob.truth[i][k]) / 0.7, 2)) + 1e-6);
+  }
+  auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
+  auto o = quick_options();
+  o.lambda_info = 0;
+  o.fc_smooth = 0;
+  const double mae_plain = planted::mae(train_ksl(data, o).index, prob.truth);
+  o.warm_start = 0.25;
+  const auto warm = train_ksl(data, o);
+  const double mae_warm = planted::mae(warm.index, prob.truth);
+  std::printf("sharp f^c, MAE (frames): plain %.2f, warm start %.2f\n", mae_plain, mae_warm);
+  EXPECT_LT(mae_warm, 2.0);
+  EXPECT_LT(mae_warm, mae_plain + 0.2);
+  // The warm epochs train only the fit: no entropy or order term logged.
+  EXPECT_EQ(warm.history.front().ent, 0.0);
+  EXPECT_EQ(warm.history.front().order, 0.0);
+  EXPECT_NE(warm.history.back().order + warm.history.back().ent, 0.0);
+}
+
 TEST(KslTrainer, DeterministicForASeed) {
   const auto data = small_planted_features();
   auto o = five_epochs();

@@ -8,6 +8,7 @@
 #include "ground/ksl/fc_smoothing.h"
 #include "ground/losses/loss_compat.h"
 #include "ground/losses/loss_entropy.h"
+#include "ground/losses/loss_fit_fc.h"
 #include "ground/losses/loss_infoboost.h"
 #include "ground/losses/loss_order.h"
 #include "ground/ksl/soft_index.h"
@@ -86,6 +87,11 @@ TEST_F(LossGradients, InfoboostConsensus) {
   auto t2 = soft_index(torch::softmax(z, -1));
   pinned(z, t2).backward();
   EXPECT_TRUE(torch::allclose(g1, z.grad(), 1e-9, 1e-12));
+}
+
+TEST_F(LossGradients, FitFc) {
+  auto fc = torch::rand({3, 2, 7}, torch::kDouble) * 3;
+  EXPECT_LT(check_gradient([&](auto& lp, auto&) { return loss_fit_fc(lp, fc); }, logits), 1e-5);
 }
 
 TEST_F(LossGradients, CompatOnSmoothedFc) {

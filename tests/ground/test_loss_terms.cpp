@@ -5,6 +5,7 @@
 
 #include "ground/losses/loss_compat.h"
 #include "ground/losses/loss_entropy.h"
+#include "ground/losses/loss_fit_fc.h"
 #include "ground/losses/loss_infoboost.h"
 #include "ground/losses/loss_order.h"
 
@@ -103,4 +104,19 @@ TEST(LossInfoboost, EstimatorNames) {
   EXPECT_EQ(info_estimator_name(parse_info_estimator("consensus")), "consensus");
   EXPECT_EQ(info_estimator_name(parse_info_estimator("marginal")), "marginal");
   EXPECT_THROW(parse_info_estimator("ridge"), std::exception);
+}
+
+TEST(LossFitFc, IsTheCrossEntropyOfPAgainstNormalisedFc) {
+  // One trajectory, one concept, T = 3: f^c (1, 3, 0) -> q (0.25, 0.75, 0);
+  // p (0.5, 0.25, 0.25): −(0.25 ln 0.5 + 0.75 ln 0.25).
+  auto fc = torch::tensor({1.f, 3.f, 0.f}).view({1, 1, 3});
+  auto log_p = torch::tensor({0.5f, 0.25f, 0.25f}).log().view({1, 1, 3});
+  EXPECT_NEAR(loss_fit_fc(log_p, fc).item<float>(), -(0.25 * std::log(0.5) + 0.75 * std::log(0.25)), 1e-6);
+  // Summed over concepts, averaged over trajectories; a zero f^c row adds 0,
+  // and p = 0 where q = 0 (padding) stays finite.
+  auto fc2 = torch::tensor({1.f, 3.f, 0.f, 0.f, 0.f, 0.f}).view({2, 1, 3});
+  auto lp2 = torch::tensor({0.5f, 0.25f, 0.25f, 1.f, 0.f, 0.f}).log().view({2, 1, 3});
+  const float v = loss_fit_fc(lp2, fc2).item<float>();
+  EXPECT_TRUE(std::isfinite(v));
+  EXPECT_NEAR(v, -(0.25 * std::log(0.5) + 0.75 * std::log(0.25)) / 2, 1e-6);
 }

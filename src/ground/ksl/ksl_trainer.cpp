@@ -20,6 +20,7 @@
 #include "ground/ksl/soft_index.h"
 #include "ground/losses/loss_compat.h"
 #include "ground/losses/loss_entropy.h"
+#include "ground/losses/loss_fit_fc.h"
 #include "ground/losses/loss_infoboost.h"
 #include "ground/losses/loss_order.h"
 
@@ -41,12 +42,14 @@ void validate(const KslTrainOptions& o) {
   if (!(o.dropout >= 0 && o.dropout < 1)) fail("--dropout", "must be in [0, 1)");
   if (!(o.fc_smooth >= 0)) fail("--fc-smooth", "must be >= 0");
   if (!(o.fc_smooth_until >= 0 && o.fc_smooth_until <= 1)) fail("--fc-smooth-until", "must be in [0, 1]");
+  if (!(o.warm_start >= 0 && o.warm_start < 1)) fail("--warm-start", "must be in [0, 1)");
 }
 
 KslTrainOptions paper_variant(KslTrainOptions o) {
   o.head = KslHead::Mlp;
   o.fc_smooth = 0;
   o.info_estimator = InfoEstimator::Marginal;
+  o.warm_start = 0;
   return o;
 }
 
@@ -164,6 +167,7 @@ KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
                       : static_cast<double>(data.T);
   const double sigma0 = o.fc_smooth * mean_length;
   const auto smooth_epochs = static_cast<int64_t>(std::llround(o.fc_smooth_until * static_cast<double>(o.epochs)));
+  const auto warm_epochs = static_cast<int64_t>(std::llround(o.warm_start * static_cast<double>(o.epochs)));
 
   KslResult r;
   const auto t0 = std::chrono::steady_clock::now();
@@ -201,19 +205,23 @@ KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
       auto logits = batch_logits(net, data, idx, steps);  // [n,K,steps]
       auto log_p = torch::log_softmax(logits, -1);
       auto t_hat = soft_index(log_p.exp());
-      auto comp = loss_compat(fc.index_select(0, idx).narrow(2, 0, steps), t_hat);
-      auto total = comp;
+      const auto fc_b = fc.index_select(0, idx).narrow(2, 0, steps);
+      auto comp = loss_compat(fc_b, t_hat);
+      const bool warm = e < warm_epochs;
+      auto total = warm ? loss_fit_fc(log_p, fc_b) : comp;
       torch::Tensor info, ent, ord;
-      if (o.lambda_info > 0) {
+      if (warm) {
+        // the warm start fits p to f^c alone
+      } else if (o.lambda_info > 0) {
         info = loss_infoboost(data.states.index_select(0, idx).narrow(1, 0, steps), t_hat, o.dt, o.dt2,
                               o.info_estimator);
         total = total + o.lambda_info * info;
       }
-      if (log.ent_on && o.lambda_ent > 0) {
+      if (!warm && log.ent_on && o.lambda_ent > 0) {
         ent = loss_entropy(log_p);
         total = total + o.lambda_ent * ent;
       }
-      if (log.order_on && o.lambda_order > 0) {
+      if (!warm && log.order_on && o.lambda_order > 0) {
         ord = loss_order(t_hat, o.margin);
         total = total + o.lambda_order * ord;
       }
@@ -291,8 +299,10 @@ Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGr
         {"fc_smooth", o.fc_smooth},
         {"fc_smooth_until", o.fc_smooth_until},
         {"info_estimator", info_estimator_name(o.info_estimator)},
+        {"warm_start", o.warm_start},
         {"refine", go.refine_in_cell ? "cell" : "none"},
         {"paper_exact", o.head == KslHead::Mlp && o.fc_smooth == 0 && o.info_estimator == InfoEstimator::Marginal &&
+                            o.warm_start == 0 &&
                             !go.own_length && go.length == LengthStrategy::Interpolate && !go.refine_in_cell}}},
       {"concept_embedding", data.one_hot_concepts ? "one-hot" : "mean text embedding"},
       {"image_embeddings", in.scores->has_embeddings()},

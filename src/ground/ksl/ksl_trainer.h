@@ -48,6 +48,10 @@ struct KslTrainOptions {
   double fc_smooth = 0.25;
   double fc_smooth_until = 0.5;
   InfoEstimator info_estimator = InfoEstimator::Marginal;
+  // Warm start (loss_fit_fc.h): for the first `warm_start` share of the
+  // epochs the loss is only the cross-entropy of p against f^c, so every key
+  // starts where f^c has its mass. 0: off (the paper).
+  double warm_start = 0;
 };
 
 // The options with every variant switched to the paper's exact form (keeps
