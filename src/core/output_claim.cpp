@@ -18,13 +18,36 @@ bool same_file(const std::string& a, const std::string& b) {
   return !ca.empty() && ca == cb;
 }
 
+// An AtomicFile temporary's name: "." + the file's name + ".tmp." + a pid.
+static bool is_temporary_name(const std::string& n) {
+  const auto at = n.rfind(".tmp.");
+  if (n.size() < 2 || n[0] != '.' || at == std::string::npos || at == 0 || at + 5 == n.size()) return false;
+  return n.find_first_not_of("0123456789", at + 5) == std::string::npos;
+}
+
+static bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
 void remove_stale_temporaries(const std::string& target) {
   const fs::path p(target);
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  const std::string prefix = fs::path(hidden_beside(target, ".tmp.")).filename().string();  // AtomicFile's names
+  const std::string own = fs::path(hidden_beside(target, ".tmp.")).filename().string();  // AtomicFile's names
+  // The temporaries of what a run keeps beside the output (hidden_beside:
+  // .NAME.resume.json is written through ..NAME.resume.json.tmp.<pid>).
+  const std::string kept = "." + fs::path(hidden_beside(target, ".")).filename().string();
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (starts_with(n, own) || (starts_with(n, kept) && is_temporary_name(n))) fs::remove(e.path(), ec);
+  }
+}
+
+// The temporaries (.FILE.tmp.<pid>) inside a directory output, e.g. a
+// checkpoint a killed `policy train` was writing (only while holding the
+// directory's lock).
+static void remove_stale_temporaries_inside(const std::string& dir) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove(e.path(), ec);
+    if (e.is_regular_file(ec) && is_temporary_name(e.path().filename().string())) fs::remove(e.path(), ec);
 }
 
 static void check_writable(const NamedPath& out) {
@@ -77,8 +100,10 @@ OutputClaim::OutputClaim(const std::vector<NamedPath>& given, const std::vector<
     else prepare_directory(out);
   }
   lock_ = OutputLock(outputs.front().path);
-  if (kind == OutputKind::file)
-    for (const auto& out : outputs) remove_stale_temporaries(out.path);
+  for (const auto& out : outputs) {
+    if (kind == OutputKind::file) remove_stale_temporaries(out.path);
+    else remove_stale_temporaries_inside(out.path);  // a checkpoint cut short
+  }
 }
 
 }  // namespace ig

@@ -120,3 +120,34 @@ TEST(OutputClaim, AKilledHolderLeavesNoLockAndItsTemporariesAreRemoved) {
   EXPECT_EQ(error_of([&] { ig::OutputClaim c3({{"--out", out}}, {}); }), "");
   EXPECT_FALSE(fs::exists(d / ".scores.h5.tmp.99999"));  // the stale temporary went with the new claim
 }
+
+// What a run keeps beside an output or inside a model directory is written
+// atomically too, so a kill can leave its temporaries: policy eval's saved
+// batches (..NAME.resume.json.tmp.<pid>) and a checkpoint cut short inside a
+// model directory (DIR/.checkpoint_N.pt.tmp.<pid>, DIR/.latest.json.tmp.<pid>).
+// The next claim removes them as well; resumable state and other files stay.
+TEST(OutputClaim, TemporariesOfStateBesideAnOutputAndInsideAModelDirectoryAreRemoved) {
+  const auto d = scratch("state_tmp");
+  auto touch = [](const fs::path& f) { std::ofstream(f.string()) << "x"; };
+  for (const char* n : {".results.json.tmp.123", "..results.json.resume.json.tmp.123", ".results.json.resume.json",
+                        ".other.json.tmp.123", "..results.json.resume.json.tmp.x", "results.json.tmp.123"})
+    touch(d / n);
+  EXPECT_EQ(error_of([&] { ig::OutputClaim c({{"--out", (d / "results.json").string()}}, {}); }), "");
+  EXPECT_FALSE(fs::exists(d / ".results.json.tmp.123"));
+  EXPECT_FALSE(fs::exists(d / "..results.json.resume.json.tmp.123"));
+  EXPECT_TRUE(fs::exists(d / ".results.json.resume.json"));   // the saved batches: resumable state
+  EXPECT_TRUE(fs::exists(d / ".other.json.tmp.123"));         // another output's
+  EXPECT_TRUE(fs::exists(d / "..results.json.resume.json.tmp.x"));  // not a temporary's name
+  EXPECT_TRUE(fs::exists(d / "results.json.tmp.123"));
+
+  const auto m = d / "m";
+  fs::create_directories(m);
+  for (const char* n : {".checkpoint_000020.pt.tmp.123", ".latest.json.tmp.123", "checkpoint_000020.pt", ".notes"})
+    touch(m / n);
+  EXPECT_EQ(error_of([&] { ig::OutputClaim c({{"--out", m.string()}}, {}, ig::OutputKind::directory); }), "");
+  EXPECT_FALSE(fs::exists(m / ".checkpoint_000020.pt.tmp.123"));
+  EXPECT_FALSE(fs::exists(m / ".latest.json.tmp.123"));
+  EXPECT_TRUE(fs::exists(m / "checkpoint_000020.pt"));
+  EXPECT_TRUE(fs::exists(m / ".notes"));
+  fs::remove_all(d);
+}
