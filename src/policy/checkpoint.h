@@ -38,6 +38,11 @@ nlohmann::json read_checkpoint_meta(const std::string& dir, int64_t step = -1);
 // Steps of every checkpoint in DIR, ascending.
 std::vector<int64_t> checkpoint_steps(const std::string& dir);
 
+// Makes latest.json the same bytes as the checkpoint at `step` (rewritten
+// atomically only where it differs): after a kill between a checkpoint's
+// .json and latest.json, the run that continues puts it right.
+void point_latest_at(const std::string& dir, int64_t step);
+
 // Verifies and loads the weights (and the optimiser state and torch's
 // generator when `optimizer` is given) named by `meta`.
 void load_checkpoint(const std::string& dir, const nlohmann::json& meta, PolicyNetwork& net,

@@ -102,12 +102,16 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
   r.parameters_without_global_table = net.parameter_count_without_global_table();
   nlohmann::json history = nlohmann::json::array();
   double seconds_before = 0;
-  if (!checkpoint_steps(opt.out_dir).empty()) {
-    const nlohmann::json meta = read_checkpoint_meta(opt.out_dir);
+  if (const auto saved = checkpoint_steps(opt.out_dir); !saved.empty()) {
+    // The newest checkpoint, not latest.json: a kill between a checkpoint's
+    // .json and latest.json leaves latest.json one checkpoint behind (or,
+    // at the first, absent).
+    const nlohmann::json meta = read_checkpoint_meta(opt.out_dir, saved.back());
     const auto diff = first_difference(identity, meta.value("run", nlohmann::json::object()));
     if (!diff.empty())
       fail(opt.out_dir, "run." + diff,
            "this directory holds a policy trained with other settings; use another --out or remove it");
+    point_latest_at(opt.out_dir, saved.back());
     load_checkpoint(opt.out_dir, meta, net, &optimizer);
     restore_rng_state(sampler.rng(), meta.at("sampler_rng").get<std::string>(), opt.out_dir);
     r.start_step = meta.at("step").get<int64_t>();

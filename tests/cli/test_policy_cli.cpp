@@ -133,6 +133,56 @@ TEST_F(PolicyCli, KilledTrainingResumesToTheSameWeights) {
   EXPECT_EQ(ig::policy::checkpoint_steps(p("killed")).back(), 40);
 }
 
+// What a SIGKILL can leave between the files of one checkpoint (each written
+// atomically, in the order .pt, its .json, latest.json) or in the middle of
+// one (a temporary), made by hand because a random kill seldom lands there.
+// Killed after the first checkpoint's .json, before latest.json: the same
+// command continues from the newest checkpoint. Killed after the last
+// checkpoint's .json: it finds the run finished and puts latest.json right.
+// Either way it ends with the files of an uninterrupted run (the weights'
+// bytes; the metadata but for its wall-clock "seconds") and no temporaries.
+TEST_F(PolicyCli, AKillBetweenACheckpointsFilesIsRepairedByTheSameCommand) {
+  auto bytes = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  auto meta = [&](const fs::path& f) {
+    auto j = nlohmann::json::parse(bytes(f));
+    j.erase("seconds");
+    return j;
+  };
+  auto files = [](const fs::path& d) {
+    std::vector<std::string> n;
+    for (const auto& e : fs::directory_iterator(d)) n.push_back(e.path().filename().string());
+    std::sort(n.begin(), n.end());
+    return n;
+  };
+  const std::string cmd = train("--keys " + data.keys + " --arch cotpc" + tiny + " --out ");
+  for (const std::string cut : {"cut_first", "cut_last"}) {
+    fs::copy(p("m"), p(cut), fs::copy_options::recursive);
+    if (cut == "cut_first") {
+      fs::remove(p(cut + "/checkpoint_000008.pt"));
+      fs::remove(p(cut + "/checkpoint_000008.json"));
+      fs::remove(p(cut + "/latest.json"));
+    } else {
+      fs::remove(p(cut + "/latest.json"));
+      fs::copy_file(p(cut + "/checkpoint_000004.json"), p(cut + "/latest.json"));
+    }
+    std::ofstream(p(cut + "/.checkpoint_000008.pt.tmp.99999")) << "half";
+    std::ofstream(p(cut + "/.latest.json.tmp.99999")) << "{";
+    const auto r = run(cmd + p(cut));
+    ASSERT_EQ(r.code, 0) << cut << ": " << r.err;
+    if (cut == "cut_first") EXPECT_NE(r.out.find("resuming at step 4"), std::string::npos) << r.out;
+    else EXPECT_NE(r.out.find("already trained"), std::string::npos) << r.out;
+    EXPECT_EQ(files(p(cut)), files(p("m"))) << cut;
+    for (const auto& f : files(p("m"))) {
+      if (f.size() > 3 && f.substr(f.size() - 3) == ".pt") EXPECT_TRUE(bytes(p("m/" + f)) == bytes(p(cut + "/" + f))) << cut << "/" << f;
+      else EXPECT_EQ(meta(p("m/" + f)), meta(p(cut + "/" + f))) << cut << "/" << f;
+    }
+    EXPECT_EQ(bytes(p(cut + "/latest.json")), bytes(p(cut + "/checkpoint_000008.json"))) << cut;
+  }
+}
+
 // SIGKILL after some batches of episodes (and once before any): the same
 // command continues after the saved batches and ends with the episodes of
 // an uninterrupted run; the saved state is gone afterwards.
