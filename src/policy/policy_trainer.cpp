@@ -102,6 +102,9 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
   r.parameters_without_global_table = net.parameter_count_without_global_table();
   nlohmann::json history = nlohmann::json::array();
   double seconds_before = 0;
+  // The last 100 steps' losses, for display and the history; saved with each
+  // checkpoint so that a resumed run's history has the same means.
+  std::deque<double> recent_action, recent_key;
   if (const auto saved = checkpoint_steps(opt.out_dir); !saved.empty()) {
     // The newest checkpoint, not latest.json: a kill between a checkpoint's
     // .json and latest.json leaves latest.json one checkpoint behind (or,
@@ -117,6 +120,9 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
     r.start_step = meta.at("step").get<int64_t>();
     history = meta.value("history", nlohmann::json::array());
     seconds_before = meta.value("seconds", 0.0);
+    const auto recent = meta.value("recent_losses", nlohmann::json::object());
+    for (const auto& v : recent.value("action", nlohmann::json::array())) recent_action.push_back(v.get<double>());
+    for (const auto& v : recent.value("key", nlohmann::json::array())) recent_key.push_back(v.get<double>());
   }
   std::printf("policy train: %s on %s, %zu demos, keys %s, K %lld: %lld parameters (%lld without the global "
               "position table of %lld rows)%s\n",
@@ -141,7 +147,6 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
   }
 
   net.module().train();
-  std::deque<double> recent_action, recent_key;  // the last 100 steps, for display and the log
   auto mean = [](const std::deque<double>& d) {
     return d.empty() ? 0.0 : std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
   };
@@ -180,6 +185,7 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
                              {"threads", opt.threads},
                              {"sampler_rng", rng_state(sampler.rng())},
                              {"history", history},
+                             {"recent_losses", {{"action", recent_action}, {"key", recent_key}}},
                              {"seconds", seconds_before + elapsed()}};
       nlohmann::json episodes = nlohmann::json::array();
       for (const auto& d : data.demos)

@@ -212,6 +212,48 @@ TEST_F(PolicyTraining, ResumeIsBitIdenticalToAnUninterruptedRun) {
   }
 }
 
+// Not only the weights: a resumed run writes the files of an uninterrupted
+// one, byte for byte (the checkpoints' metadata but for the wall-clock
+// "seconds"): the losses of the last 100 steps behind the history's means
+// are saved with each checkpoint, and the optimiser's state is written by
+// position, not by tensor address (nn/training_archive.h).
+TEST_F(PolicyTraining, AResumedRunWritesTheFilesOfAnUninterruptedOne) {
+  Scratch s("resume_bytes");
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  const std::string full = s / "full", cut = s / "cut";
+  train_policy(d, options("cotpc", full));
+  train_policy(d, options("cotpc", cut));
+  for (const int64_t step : {8, 12}) {  // as if killed after checkpoint 4
+    fs::remove(fs::path(cut) / checkpoint_weights_name(step));
+    char meta[32];
+    std::snprintf(meta, sizeof meta, "checkpoint_%06lld.json", static_cast<long long>(step));
+    fs::remove(fs::path(cut) / meta);
+  }
+  fs::copy_file(fs::path(cut) / "checkpoint_000004.json", fs::path(cut) / "latest.json",
+                fs::copy_options::overwrite_existing);
+  ASSERT_EQ(train_policy(d, options("cotpc", cut)).start_step, 4);
+  auto bytes = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  int compared = 0;
+  for (const auto& e : fs::directory_iterator(full)) {
+    const auto name = e.path().filename().string();
+    const fs::path other = fs::path(cut) / name;
+    ASSERT_TRUE(fs::exists(other)) << name;
+    if (e.path().extension() == ".pt") {
+      EXPECT_TRUE(bytes(e.path()) == bytes(other)) << name;
+    } else {
+      auto a = nlohmann::json::parse(bytes(e.path())), b = nlohmann::json::parse(bytes(other));
+      a.erase("seconds");
+      b.erase("seconds");
+      EXPECT_EQ(a.dump(1), b.dump(1)) << name;
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, 7);  // 3 checkpoints' .pt and .json, latest.json
+}
+
 TEST_F(PolicyTraining, ADirectoryOfAnotherRunIsAnError) {
   Scratch s("other_run");
   const auto d = load_training_data(data.demos, data.keys, 500, 0);
