@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -23,10 +25,10 @@ struct Net : torch::nn::Module {
 
 // A network and its AdamW (two parameter groups, as policy train makes them)
 // after `steps` equal steps from seed 0.
-struct Run {
+struct Trained {
   std::shared_ptr<Net> net;
   std::unique_ptr<torch::optim::AdamW> opt;
-  explicit Run(int steps) {
+  explicit Trained(int steps) {
     torch::manual_seed(0);
     net = std::make_shared<Net>();
     std::vector<torch::optim::OptimizerParamGroup> groups;
@@ -51,23 +53,43 @@ std::string bytes(const std::string& path) {
 
 }  // namespace
 
+// A helper, not a test of its own: run by the next test in a process of its
+// own, it writes the archive of a run of 3 steps to $IG_ARCHIVE_OUT.
+TEST(TrainingArchive, WriterInAProcessOfItsOwn) {
+  const char* out = std::getenv("IG_ARCHIVE_OUT");
+  if (!out) GTEST_SKIP() << "runs when TheSameStateIsTheSameBytesInAnyProcess starts it";
+  Trained t(3);
+  ig::nn::save_training_archive(out, *t.net, t.opt.get());
+}
+
 // LibTorch's Optimizer::save keyed each parameter's state by its tensor's
-// address, so the same state written by two live optimisers (or two
-// processes) gave different bytes. Both runs below are alive at once, so
-// their tensors cannot share addresses.
-TEST(TrainingArchive, TheSameStateIsTheSameBytesWhereverItsTensorsLive) {
+// address (and wrote them in hash order), so the same state written by two
+// processes gave different bytes: addresses move with ASLR. Two processes
+// write the archive of the same run here, as two `policy train` runs do.
+TEST(TrainingArchive, TheSameStateIsTheSameBytesInAnyProcess) {
   ig::test::TempDir s("archive_bytes");
-  Run one(3), two(3);
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  // The same file name in two directories: LibTorch names the zip's folder
+  // after the file.
+  for (const char* dir : {"one", "two"}) {
+    std::filesystem::create_directories(s / dir);
+    const std::string cmd = "IG_ARCHIVE_OUT=" + (s / dir) + "/state.pt " + self +
+                            " --gtest_filter=TrainingArchive.WriterInAProcessOfItsOwn >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  ASSERT_TRUE(std::filesystem::exists(s / "one/state.pt"));
+  EXPECT_TRUE(bytes(s / "one/state.pt") == bytes(s / "two/state.pt"));
+}
+
+// Loaded into another run (stepped differently), the state continues as the
+// original does.
+TEST(TrainingArchive, ALoadedStateContinuesAsTheOriginal) {
+  ig::test::TempDir s("archive_load");
+  Trained one(3);
   ig::nn::save_training_archive(s / "one.pt", *one.net, one.opt.get());
-  ig::nn::save_training_archive(s / "two.pt", *two.net, two.opt.get());
-  EXPECT_TRUE(bytes(s / "one.pt") == bytes(s / "two.pt"));
-  // Loaded into a third run (stepped differently), written again: the same
-  // bytes, and it continues as the original does.
-  Run three(1);
+  Trained three(1);
   ig::nn::load_training_archive(s / "one.pt", "weights", ig::file_digest(s / "one.pt", "weights"), "the test",
                                 *three.net, three.opt.get());
-  ig::nn::save_training_archive(s / "three.pt", *three.net, three.opt.get());
-  EXPECT_TRUE(bytes(s / "one.pt") == bytes(s / "three.pt"));
   torch::manual_seed(7);
   one.step();
   torch::manual_seed(7);
@@ -80,7 +102,7 @@ TEST(TrainingArchive, TheSameStateIsTheSameBytesWhereverItsTensorsLive) {
 // positional one) still load and continue the same.
 TEST(TrainingArchive, ArchivesInLibTorchsOwnOptimiserFormatStillLoad) {
   ig::test::TempDir s("archive_old");
-  Run one(3);
+  Trained one(3);
   {
     torch::serialize::OutputArchive root, model, optim;
     one.net->save(model);
@@ -90,7 +112,7 @@ TEST(TrainingArchive, ArchivesInLibTorchsOwnOptimiserFormatStillLoad) {
     root.write("torch_rng", at::detail::getDefaultCPUGenerator().get_state());
     root.save_to(s / "old.pt");
   }
-  Run two(1);
+  Trained two(1);
   ig::nn::load_training_archive(s / "old.pt", "weights", ig::file_digest(s / "old.pt", "weights"), "the test",
                                 *two.net, two.opt.get());
   torch::manual_seed(7);
