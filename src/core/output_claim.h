@@ -3,7 +3,8 @@
 // work: refuse an output that is one of its inputs (writing it would destroy
 // the input), check the output's directory is writable, and take the output
 // lock (core/output_lock.h) for the whole run. Holding the lock, it also
-// removes temporary files a killed earlier run left (.NAME.tmp.<pid>).
+// removes temporary files a killed earlier run left (.NAME.tmp.<pid>; see
+// remove_stale_temporaries).
 #include <string>
 #include <vector>
 
@@ -38,7 +39,9 @@ class OutputClaim {
 // either may not exist yet.
 bool same_file(const std::string& a, const std::string& b);
 
-// Removes .NAME.tmp.* beside `target` (call only while holding its lock).
+// Removes .NAME.tmp.* beside `target`, and the temporaries of the state a run
+// keeps beside it (..NAME.resume.json.tmp.<pid>); call only while holding its
+// lock. (Inside a directory output the claim removes every .FILE.tmp.<pid>.)
 void remove_stale_temporaries(const std::string& target);
 
 }  // namespace ig
