@@ -13,7 +13,9 @@ ig=${1:?program}
 out=${2:?output directory}
 task=${TASK:-PickCube}
 num=${NUM:-200}
-epochs=${EPOCHS:-100}
+# KSL-Net at its default 200 epochs: the annealed smoothing narrows over 0.8 of them, and at 100
+# this cell gave 1.72 frames against 1.36 at 200 (2026-12-16; ~15 s more)
+epochs=${EPOCHS:-200}
 preset=${PRESET:-medium}
 schedule=${POLICY_SCHEDULE:-demo}
 episodes=${EVAL_EPISODES:-25}
