@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 
 #include "core/atomic_file.h"
@@ -68,13 +67,9 @@ nlohmann::json read_checkpoint_meta(const std::string& dir, int64_t step) {
 }
 
 void point_latest_at(const std::string& dir, int64_t step) {
-  const std::string latest = path_in(dir, "latest.json"), meta = path_in(dir, meta_name(step));
-  auto text_of = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  const std::string text = text_of(meta);
-  if (!fs::exists(latest) || text_of(latest) != text) write_text_atomic(latest, text);
+  const std::string latest = path_in(dir, "latest.json");
+  const std::string text = read_text(path_in(dir, meta_name(step)));
+  if (!fs::exists(latest) || read_text(latest) != text) write_text_atomic(latest, text);
 }
 
 std::vector<int64_t> checkpoint_steps(const std::string& dir) {

@@ -90,7 +90,9 @@ TEST(KslTrainer, OwnLengthConvHeadRecoversPlantedKeys) {
 // without it is not stuck either: measured 1.71 frames against 1.36, so the
 // test does not claim a rescue; the stuck cases are on the simulated demos,
 // docs/ksl-net.md.)
-TEST(KslTrainer, AnnealedSmoothingUnsticksSharpFc) {
+// A planted set whose f^c is a sharp peak (sd 0.7 frames) at each true key
+// and nothing elsewhere: the case where keys get stuck.
+static planted::Problem sharp_fc_problem() {
   ig::Progress::set_quiet(true);
   ig::set_num_threads(1);
   auto prob = planted::make(30, 3, 5, /*lookalike_share=*/0.0);
@@ -100,6 +102,11 @@ TEST(KslTrainer, AnnealedSmoothingUnsticksSharpFc) {
       for (int64_t t = 0; t < fc.dim(1); ++t)
         fc.at(k, t) = static_cast<float>(std::exp(-0.5 * std::pow((t - prob.truth[i][k]) / 0.7, 2)) + 1e-6);
   }
+  return prob;
+}
+
+TEST(KslTrainer, AnnealedSmoothingUnsticksSharpFc) {
+  const auto prob = sharp_fc_problem();
   auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
   auto o = quick_options();
   o.lambda_info = 0;
@@ -115,15 +122,7 @@ TEST(KslTrainer, AnnealedSmoothingUnsticksSharpFc) {
 // The warm start reaches the same sharp peaks without smoothing: its
 // cross-entropy has a gradient wherever the key starts.
 TEST(KslTrainer, WarmStartFindsSharpFcPeaks) {
-  ig::Progress::set_quiet(true);
-  ig::set_num_threads(1);
-  auto prob = planted::make(30, 3, 5, /*lookalike_share=*/0.0);
-  for (size_t i = 0; i < prob.raw.fc.size(); ++i) {
-    auto& fc = prob.raw.fc[i];
-    for (int64_t k = 0; k < fc.dim(0); ++k)
-      for (int64_t t = 0; t < fc.dim(1); ++t)
-        fc.at(k, t) = static_cast<float>(std::exp(-0.5 * std::pow((t - prob.truth[i][k]) / 0.7, 2)) + 1e-6);
-  }
+  const auto prob = sharp_fc_problem();
   auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
   auto o = quick_options();
   o.lambda_info = 0;

@@ -210,20 +210,20 @@ KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
       const bool warm = e < warm_epochs;
       auto total = warm ? loss_fit_fc(log_p, fc_b) : comp;
       torch::Tensor info, ent, ord;
-      if (warm) {
-        // the warm start fits p to f^c alone
-      } else if (o.lambda_info > 0) {
-        info = loss_infoboost(data.states.index_select(0, idx).narrow(1, 0, steps), t_hat, o.dt, o.dt2,
-                              o.info_estimator);
-        total = total + o.lambda_info * info;
-      }
-      if (!warm && log.ent_on && o.lambda_ent > 0) {
-        ent = loss_entropy(log_p);
-        total = total + o.lambda_ent * ent;
-      }
-      if (!warm && log.order_on && o.lambda_order > 0) {
-        ord = loss_order(t_hat, o.margin);
-        total = total + o.lambda_order * ord;
+      if (!warm) {  // the warm start fits p to f^c alone
+        if (o.lambda_info > 0) {
+          info = loss_infoboost(data.states.index_select(0, idx).narrow(1, 0, steps), t_hat, o.dt, o.dt2,
+                                o.info_estimator);
+          total = total + o.lambda_info * info;
+        }
+        if (log.ent_on && o.lambda_ent > 0) {
+          ent = loss_entropy(log_p);
+          total = total + o.lambda_ent * ent;
+        }
+        if (log.order_on && o.lambda_order > 0) {
+          ord = loss_order(t_hat, o.margin);
+          total = total + o.lambda_order * ord;
+        }
       }
       opt.zero_grad();
       total.backward();
