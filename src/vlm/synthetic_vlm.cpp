@@ -19,6 +19,11 @@ double bump(double t, double centre, double width) {
   return std::exp(-0.5 * d * d);
 }
 
+// 1 between `from` and `to`, with logistic edges of the peak's width.
+double plateau_shape(double t, double from, double to, double width) {
+  return 1.0 / (1.0 + std::exp(-(t - from) / width)) / (1.0 + std::exp(-(to - t) / width));
+}
+
 // Frames other than the key (and its neighbourhood) whose standardised obs
 // are nearest the key's: where a VLM would plausibly be fooled.
 std::vector<int64_t> lookalike_frames(const Episode& ep, int64_t key, int count, double exclude,
@@ -46,7 +51,7 @@ std::vector<int64_t> lookalike_frames(const Episode& ep, int64_t key, int count,
 
 }  // namespace
 
-std::vector<std::string> synthetic_preset_names() { return {"low", "medium", "high"}; }
+std::vector<std::string> synthetic_preset_names() { return {"low", "medium", "high", "phase"}; }
 
 SyntheticVlmParams synthetic_preset(const std::string& name) {
   SyntheticVlmParams p;
@@ -56,18 +61,21 @@ SyntheticVlmParams synthetic_preset(const std::string& name) {
     p.confusion_prob = 0.1, p.confusion_height = 0.4;
     p.lookalikes = 1, p.lookalike_height = 0.3;
     p.para_gain_sd = 0.1, p.para_offset_sd = 0.005, p.para_shift_sd = 0.5, p.noise_sd = 0.005;
-  } else if (name == "medium") {
+  } else if (name == "phase" || name == "medium") {
     p.peak = 0.06, p.width_jitter = 0.3, p.shift_sd = 1.5;
     p.confusion_prob = 0.25, p.confusion_height = 0.6;
     p.lookalikes = 2, p.lookalike_height = 0.5;
     p.para_gain_sd = 0.2, p.para_offset_sd = 0.01, p.para_shift_sd = 1.5, p.noise_sd = 0.01;
+    // A VLM that reads the scene's facts, not its moments: every frame of the
+    // phase matches about as well as its first (docs/synthetic-vlm.md).
+    if (name == "phase") p.plateau = 1.0, p.key_height = 0.25;
   } else if (name == "high") {
     p.peak = 0.05, p.width_jitter = 0.4, p.shift_sd = 2.5;
     p.confusion_prob = 0.35, p.confusion_height = 0.75;
     p.lookalikes = 2, p.lookalike_height = 0.7;
     p.para_gain_sd = 0.3, p.para_offset_sd = 0.015, p.para_shift_sd = 2.0, p.noise_sd = 0.015;
   } else {
-    fail("--preset", "unknown synthetic VLM preset '" + name + "' (expected low, medium or high)");
+    fail("--preset", "unknown synthetic VLM preset '" + name + "' (expected low, medium, high or phase)");
   }
   return p;
 }
@@ -128,11 +136,18 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
       const double exclude = std::max(3.0 * width, 0.1 * L);
       for (int64_t t : lookalike_frames(ep, key_times[i][k], p.lookalikes, exclude, mean, inv_std))
         extra.push_back({t + p.shift_sd * g01(rng), p.lookalike_height * (0.7 + 0.6 * u01(rng))});
+      // Drawn only with a plateau, so the other presets' streams are unchanged.
+      double plateau = 0, plateau_end = static_cast<double>(L);
+      if (p.plateau > 0) {
+        plateau = p.plateau * (0.7 + 0.6 * u01(rng));
+        if (k + 1 < K) plateau_end = static_cast<double>(key_times[i][k + 1]) + shift;
+      }
       for (int64_t m = 0; m < M; ++m) {
         const int64_t j = k * M + m;
         float* row = s.series(i, k, m);
         for (int64_t t = 0; t < L; ++t) {
-          double sig = bump(t, key + shift + pshift[j], width);
+          double sig = p.key_height * bump(t, key + shift + pshift[j], width);
+          if (plateau > 0) sig += plateau * plateau_shape(t, key + shift + pshift[j], plateau_end + pshift[j], width);
           for (const auto& e : extra) sig += e.height * bump(t, e.centre, width);
           row[t] = static_cast<float>(p.base + gain[j] * p.peak * sig + offset[j] + p.noise_sd * g01(rng));
         }

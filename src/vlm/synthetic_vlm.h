@@ -37,9 +37,17 @@ struct SyntheticVlmParams {
   double para_offset_sd = 0.01; // per-paraphrase offset
   double para_shift_sd = 1.0;   // per-paraphrase peak shift, frames
   double noise_sd = 0.01;       // white noise per frame
+  // Semantic misalignment: the description stays true for the whole phase its
+  // key starts ("holding the cube" fits every frame after the grasp), so f^c
+  // is a plateau from the key to the next concept's key (the last concept's:
+  // to the end) of height `plateau` x `peak` (x U(0.7, 1.3) per trajectory and
+  // concept), with edges as soft as the peak. 0: no plateau (low, medium, high).
+  double plateau = 0.0;
+  double key_height = 1.0;      // the bump at the key itself, relative to `peak`
 };
 
-// The documented presets; throws ig::Error naming `--preset` for others.
+// The documented presets (low, medium, high; phase: medium's noise with a
+// phase-long plateau and a faint key); throws ig::Error naming `--preset` for others.
 SyntheticVlmParams synthetic_preset(const std::string& name);
 std::vector<std::string> synthetic_preset_names();
 

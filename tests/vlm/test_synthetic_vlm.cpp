@@ -109,6 +109,40 @@ TEST(SyntheticVlm, PeaksSitAtTheKeysOnAverage) {
   }
 }
 
+TEST(SyntheticVlm, ThePhasePresetMatchesTheWholePhaseNotItsMoment) {
+  // Semantic misalignment: the frames of the phase a key starts score about
+  // as high as the key, far above the frames before it, so the argmax lands
+  // anywhere in the phase.
+  const Toy t = toy(40);
+  const ig::Scores s = ig::synthetic_scores(t.eps, t.keys, 10, ig::synthetic_preset("phase"), 0);
+  const auto fc = ig::enhanced_compatibility(s);
+  double at_key = 0, mid_phase = 0, before = 0;
+  int64_t n = 0;
+  for (int64_t i = 0; i < s.N(); ++i)
+    for (int64_t k = 0; k + 1 < s.K(); ++k) {
+      const int64_t key = t.keys[i][k], next = t.keys[i][k + 1];
+      if (next - key < 10 || key < 8) continue;
+      double m = 0, b = 0;
+      for (int64_t m_ = 0; m_ < s.M(); ++m_) {
+        const float* r = s.series(i, k, m_);
+        m += r[(key + next) / 2], b += r[key - 8];
+        at_key += r[key];
+      }
+      mid_phase += m, before += b, n += s.M();
+    }
+  ASSERT_GT(n, 0);
+  at_key /= n, mid_phase /= n, before /= n;
+  EXPECT_GT(mid_phase - before, 0.8 * (at_key - before));
+  EXPECT_LT(argmax_within2(s, t.keys), argmax_within2(ig::synthetic_scores(t.eps, t.keys, 10,
+                                                                           ig::synthetic_preset("medium"), 0),
+                                                      t.keys) - 0.2);
+  // phase is medium plus the plateau: without it, the same draws and values
+  auto no_plateau = ig::synthetic_preset("phase");
+  no_plateau.plateau = 0.0, no_plateau.key_height = 1.0;
+  EXPECT_EQ(ig::synthetic_scores(t.eps, t.keys, 4, no_plateau, 5).scores.data,
+            ig::synthetic_scores(t.eps, t.keys, 4, ig::synthetic_preset("medium"), 5).scores.data);
+}
+
 TEST(SyntheticVlm, Errors) {
   EXPECT_NE(error_of([] { ig::synthetic_preset("extreme"); }).find("--preset"), std::string::npos);
   EXPECT_NE(error_of([] { ig::synthetic_scores({}, {}, 3, ig::synthetic_preset("low"), 0); }).find("no episodes"),
