@@ -22,6 +22,7 @@ trajectory's scores:
           concepts' (1: every concept sees the same curve)
 and, where the file stores text embeddings, the mean cosine between the
 concepts' mean text embeddings (1: the queries are one point to the model).
+A second table gives each file's means over its concepts.
 
 Needs Debian's numpy and h5py: run it with /usr/bin/python3.
   scripts/analysis/vlm_calibration.py ORACLE_KEYS.json LABEL=SCORES.h5 [LABEL=SCORES.h5 ...] [--json]
@@ -116,13 +117,14 @@ def main():
                   f"{c['width_median']:.0f} | {c['step_auc']:.2f} | {c['peak_auc']:.2f} | "
                   f"{100 * c['confusion']:.0f} % | {c['distinct_corr']:.2f} |")
     print()
-    print("| scores | text cos between concepts | mean step AUC | mean peak AUC | mean run width |")
-    print("| --- | ---: | ---: | ---: | ---: |")
+    print("| scores | argmax - key: mean abs | run width | step AUC | peak AUC | confused | f^c corr | text cos |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for label, r in out.items():
         cs = r["concepts"]
+        mean = lambda f: np.mean([c[f] for c in cs])  # noqa: E731
         tc = "-" if r["text_cos"] is None else f"{r['text_cos']:.2f}"
-        print(f"| {label} | {tc} | {np.mean([c['step_auc'] for c in cs]):.2f} | "
-              f"{np.mean([c['peak_auc'] for c in cs]):.2f} | {np.mean([c['width_median'] for c in cs]):.1f} |")
+        print(f"| {label} | {mean('shift_mae'):.1f} | {mean('width_median'):.1f} | {mean('step_auc'):.2f} | "
+              f"{mean('peak_auc'):.2f} | {100 * mean('confusion'):.0f} % | {mean('distinct_corr'):.2f} | {tc} |")
 
 
 if __name__ == "__main__":
