@@ -51,7 +51,7 @@ std::vector<int64_t> lookalike_frames(const Episode& ep, int64_t key, int count,
 
 }  // namespace
 
-std::vector<std::string> synthetic_preset_names() { return {"low", "medium", "high", "phase"}; }
+std::vector<std::string> synthetic_preset_names() { return {"low", "medium", "high", "phase", "pixels"}; }
 
 SyntheticVlmParams synthetic_preset(const std::string& name) {
   SyntheticVlmParams p;
@@ -61,7 +61,7 @@ SyntheticVlmParams synthetic_preset(const std::string& name) {
     p.confusion_prob = 0.1, p.confusion_height = 0.4;
     p.lookalikes = 1, p.lookalike_height = 0.3;
     p.para_gain_sd = 0.1, p.para_offset_sd = 0.005, p.para_shift_sd = 0.5, p.noise_sd = 0.005;
-  } else if (name == "phase" || name == "medium") {
+  } else if (name == "phase" || name == "medium" || name == "pixels") {
     p.peak = 0.06, p.width_jitter = 0.3, p.shift_sd = 1.5;
     p.confusion_prob = 0.25, p.confusion_height = 0.6;
     p.lookalikes = 2, p.lookalike_height = 0.5;
@@ -69,13 +69,17 @@ SyntheticVlmParams synthetic_preset(const std::string& name) {
     // A VLM that reads the scene's facts, not its moments: every frame of the
     // phase matches about as well as its first (docs/synthetic-vlm.md).
     if (name == "phase") p.plateau = 1.0, p.key_height = 0.25;
+    // Calibrated on the four-task CLIP trained on our frames
+    // (bench/results/ground-clip.md): concepts that move together.
+    if (name == "pixels")
+      p.plateau = 0.5, p.key_height = 0.1, p.common = 1.2, p.common_centre = 0.55, p.common_width = 0.06;
   } else if (name == "high") {
     p.peak = 0.05, p.width_jitter = 0.4, p.shift_sd = 2.5;
     p.confusion_prob = 0.35, p.confusion_height = 0.75;
     p.lookalikes = 2, p.lookalike_height = 0.7;
     p.para_gain_sd = 0.3, p.para_offset_sd = 0.015, p.para_shift_sd = 2.0, p.noise_sd = 0.015;
   } else {
-    fail("--preset", "unknown synthetic VLM preset '" + name + "' (expected low, medium, high or phase)");
+    fail("--preset", "unknown synthetic VLM preset '" + name + "' (expected low, medium, high, phase or pixels)");
   }
   return p;
 }
@@ -148,6 +152,7 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
         for (int64_t t = 0; t < L; ++t) {
           double sig = p.key_height * bump(t, key + shift + pshift[j], width);
           if (plateau > 0) sig += plateau * plateau_shape(t, key + shift + pshift[j], plateau_end + pshift[j], width);
+          if (p.common > 0) sig += p.common * bump(t, p.common_centre * (L - 1), p.common_width * L);
           for (const auto& e : extra) sig += e.height * bump(t, e.centre, width);
           row[t] = static_cast<float>(p.base + gain[j] * p.peak * sig + offset[j] + p.noise_sd * g01(rng));
         }

@@ -44,10 +44,20 @@ struct SyntheticVlmParams {
   // concept), with edges as soft as the peak. 0: no plateau (low, medium, high).
   double plateau = 0.0;
   double key_height = 1.0;      // the bump at the key itself, relative to `peak`
+  // Concepts that look alike: a component shared by every concept of a
+  // trajectory, a wide bump of height `common` x `peak` centred at
+  // `common_centre` of the way through (std `common_width` of the length):
+  // the frames mid-task fit any sentence about the task better, so every
+  // concept's f^c leans towards them. 0: none (every preset but pixels).
+  double common = 0.0;
+  double common_centre = 0.5;
+  double common_width = 0.2;
 };
 
 // The documented presets (low, medium, high; phase: medium's noise with a
-// phase-long plateau and a faint key); throws ig::Error naming `--preset` for others.
+// phase-long plateau and a faint key; pixels: phase plus a component shared
+// by all concepts, calibrated on the CLIP of docs/clip.md); throws ig::Error
+// naming `--preset` for others.
 SyntheticVlmParams synthetic_preset(const std::string& name);
 std::vector<std::string> synthetic_preset_names();
 

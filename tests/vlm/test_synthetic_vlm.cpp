@@ -3,6 +3,8 @@
 // promises (low better than medium better than high).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "vlm/compatibility.h"
 #include "vlm/synthetic_vlm.h"
@@ -140,6 +142,43 @@ TEST(SyntheticVlm, ThePhasePresetMatchesTheWholePhaseNotItsMoment) {
   auto no_plateau = ig::synthetic_preset("phase");
   no_plateau.plateau = 0.0, no_plateau.key_height = 1.0;
   EXPECT_EQ(ig::synthetic_scores(t.eps, t.keys, 4, no_plateau, 5).scores.data,
+            ig::synthetic_scores(t.eps, t.keys, 4, ig::synthetic_preset("medium"), 5).scores.data);
+}
+
+TEST(SyntheticVlm, ThePixelsPresetsConceptsMoveTogether) {
+  // The shared component makes every concept's f^c lean the same way, as the
+  // CLIP trained on our frames does; medium's concepts are nearly independent.
+  const Toy t = toy(30);
+  auto mean_corr = [&](const std::string& preset) {
+    const ig::Scores s = ig::synthetic_scores(t.eps, t.keys, 10, ig::synthetic_preset(preset), 2);
+    double sum = 0;
+    int64_t n = 0;
+    for (int64_t i = 0; i < s.N(); ++i) {
+      const int64_t L = s.lengths[i];
+      std::vector<std::vector<double>> fc(s.K(), std::vector<double>(L, 0.0));
+      for (int64_t k = 0; k < s.K(); ++k)
+        for (int64_t m = 0; m < s.M(); ++m)
+          for (int64_t x = 0; x < L; ++x) fc[k][x] += s.series(i, k, m)[x];
+      for (int64_t a = 0; a < s.K(); ++a)
+        for (int64_t b = a + 1; b < s.K(); ++b, ++n) {
+          double ma = 0, mb = 0, sab = 0, saa = 0, sbb = 0;
+          for (int64_t x = 0; x < L; ++x) ma += fc[a][x] / L, mb += fc[b][x] / L;
+          for (int64_t x = 0; x < L; ++x) {
+            sab += (fc[a][x] - ma) * (fc[b][x] - mb);
+            saa += (fc[a][x] - ma) * (fc[a][x] - ma), sbb += (fc[b][x] - mb) * (fc[b][x] - mb);
+          }
+          sum += sab / std::sqrt(saa * sbb);
+        }
+    }
+    return sum / n;
+  };
+  const double pixels = mean_corr("pixels"), medium = mean_corr("medium");
+  std::printf("mean f^c correlation between concepts: pixels %.2f, medium %.2f\n", pixels, medium);
+  EXPECT_GT(pixels, 0.5);
+  EXPECT_LT(medium, 0.3);
+  auto bare = ig::synthetic_preset("pixels");
+  bare.plateau = 0.0, bare.key_height = 1.0, bare.common = 0.0;
+  EXPECT_EQ(ig::synthetic_scores(t.eps, t.keys, 4, bare, 5).scores.data,
             ig::synthetic_scores(t.eps, t.keys, 4, ig::synthetic_preset("medium"), 5).scores.data);
 }
 
