@@ -1,7 +1,7 @@
 // `infoground score`: VLM compatibility scores f[i,k,m,t] for every
 // trajectory, concept and paraphrase, written as scores.h5
 // (docs/format-scores.md). Providers:
-//   --vlm synthetic --preset low|medium|high|phase --seed S   noise model from ground truth (docs/synthetic-vlm.md)
+//   --vlm synthetic --preset low|medium|high|phase|pixels --seed S   noise model from ground truth (docs/synthetic-vlm.md)
 //   --vlm precomputed --from FILE                       import scores/embeddings computed elsewhere
 //   --vlm clip --weights PATH [--batch B --stride S --cache DIR]   native CLIP (docs/clip.md)
 #include <memory>
@@ -81,7 +81,7 @@ void setup(CLI::App& app) {
   auto a = std::make_shared<ScoreArgs>();
   auto* sub = app.add_subcommand("score", "Compute VLM compatibility scores of demos with a concept spec");
   sub->add_option("--vlm", a->vlm, "provider: synthetic, precomputed or clip")->capture_default_str();
-  sub->add_option("--preset", a->preset, "synthetic: noise preset low, medium, high or phase (docs/synthetic-vlm.md)")->capture_default_str();
+  sub->add_option("--preset", a->preset, "synthetic: noise preset low, medium, high, phase or pixels (docs/synthetic-vlm.md)")->capture_default_str();
   sub->add_option("--seed", a->seed, "synthetic: seed")->capture_default_str();
   sub->add_option("--from", a->from, "precomputed: HDF5 with scores [N,K,M,T] or image/text embeddings");
   sub->add_option("--weights", a->clip.weights, "clip: weights (.safetensors, OpenAI .pt archive, Hugging Face folder)");
