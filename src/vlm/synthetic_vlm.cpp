@@ -72,7 +72,8 @@ SyntheticVlmParams synthetic_preset(const std::string& name) {
     // Calibrated on the four-task CLIP trained on our frames
     // (bench/results/ground-clip.md): concepts that move together.
     if (name == "pixels")
-      p.plateau = 0.5, p.key_height = 0.1, p.common = 1.2, p.common_centre = 0.55, p.common_width = 0.06;
+      p.plateau = 0.5, p.key_height = 0.1, p.common = 1.2, p.common_centre = 0.55, p.common_width = 0.06,
+      p.logit_scale = 15.0;  // that CLIP learnt τ = 15.4
   } else if (name == "high") {
     p.peak = 0.05, p.width_jitter = 0.4, p.shift_sd = 2.5;
     p.confusion_prob = 0.35, p.confusion_height = 0.75;
@@ -98,7 +99,7 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
   s.scores = Array<float>({N, K, M, Tmax}, 0.0f);
   s.lengths.resize(N);
   s.vlm = "synthetic";
-  s.logit_scale = 100.0;
+  s.logit_scale = p.logit_scale;
   s.preset = p.preset;
   s.seed = static_cast<int64_t>(seed);
 

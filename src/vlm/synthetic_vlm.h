@@ -52,6 +52,9 @@ struct SyntheticVlmParams {
   double common = 0.0;
   double common_centre = 0.5;
   double common_width = 0.2;
+  // τ stored in the file, which f^c = softmax_t(τ·f) uses: 100 is OpenAI's
+  // CLIP; a CLIP trained here learns ~15, which widens f^c a great deal.
+  double logit_scale = 100.0;
 };
 
 // The documented presets (low, medium, high; phase: medium's noise with a
@@ -68,7 +71,7 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
                         int M, const SyntheticVlmParams& params, uint64_t seed);
 
 // Provider wrapper: resolves the spec's events per episode (data/key_events.h)
-// and calls synthetic_scores. Sets vlm, preset, seed, logit_scale = 100.
+// and calls synthetic_scores. Sets vlm, preset, seed and the preset's logit scale.
 class SyntheticVlm : public CompatibilityProvider {
  public:
   SyntheticVlm(SyntheticVlmParams params, uint64_t seed) : params_(std::move(params)), seed_(seed) {}
