@@ -161,7 +161,7 @@ void set_scores(TaskData& d, const std::string& preset, uint64_t seed) {
   s.vlm = "synthetic";
   s.preset = preset;
   s.seed = static_cast<int64_t>(seed);
-  s.logit_scale = 100.0;
+  // the preset's own τ (pixels: 15, the others 100), as `score` stores it
   s.demos = d.in.demos_path;
   s.concepts = d.in.concepts_path;
   d.in.scores_path = "synthetic:" + preset;
