@@ -21,11 +21,11 @@ ig_fuzzer(fuzz_scores LIBS ig_vlm)
 ig_fuzzer(fuzz_concept_spec LIBS ig_concepts)
 ig_fuzzer(fuzz_llm_reply LIBS ig_concepts)
 ig_fuzzer(fuzz_keys SOURCES ${S}/ground/keys_file.cpp LIBS ig_core)
-ig_fuzzer(fuzz_png SOURCES ${S}/clip/png_image.cpp LIBS ig_core PNG::PNG)
-ig_fuzzer(fuzz_bpe SOURCES ${S}/clip/bpe_tokenizer.cpp ${S}/clip/text_cleaning.cpp ${S}/clip/utf8.cpp
-          ${S}/clip/unicode_tables.cpp LIBS ig_core ZLIB::ZLIB ${PCRE2_LIB})
-ig_fuzzer(fuzz_hf_config SOURCES ${S}/clip/hf_clip_folder.cpp LIBS ig_core ${TORCH_LIBRARIES})
-ig_fuzzer(fuzz_safetensors SOURCES ${S}/clip/safetensors_file.cpp LIBS ig_core ${TORCH_LIBRARIES})
-ig_fuzzer(fuzz_torchscript SOURCES ${S}/clip/torchscript_archive.cpp ${S}/clip/clip_config.cpp
+ig_fuzzer(fuzz_png SOURCES ${S}/clip/image/png_image.cpp LIBS ig_core PNG::PNG)
+ig_fuzzer(fuzz_bpe SOURCES ${S}/clip/text/bpe_tokenizer.cpp ${S}/clip/text/text_cleaning.cpp ${S}/clip/text/utf8.cpp
+          ${S}/clip/text/unicode_tables.cpp LIBS ig_core ZLIB::ZLIB ${PCRE2_LIB})
+ig_fuzzer(fuzz_hf_config SOURCES ${S}/clip/weights/hf_clip_folder.cpp LIBS ig_core ${TORCH_LIBRARIES})
+ig_fuzzer(fuzz_safetensors SOURCES ${S}/clip/weights/safetensors_file.cpp LIBS ig_core ${TORCH_LIBRARIES})
+ig_fuzzer(fuzz_torchscript SOURCES ${S}/clip/weights/torchscript_archive.cpp ${S}/clip/model/clip_config.cpp
           LIBS ig_core ${TORCH_LIBRARIES} ZLIB::ZLIB)
 add_custom_target(fuzzers DEPENDS ${IG_FUZZERS})
