@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "data/global_heap_check.h"
 
 namespace ig::h5 {
 
@@ -274,6 +275,10 @@ std::string read_string_attribute(hid_t loc, const std::string& name, const std:
   if (!attr.valid() || H5Tget_class(type.get()) != H5T_STRING || H5Sget_simple_extent_npoints(space.get()) != 1)
     fail(file, "attribute " + name, "expected one string");
   if (H5Tis_variable_str(type.get()) > 0) {
+    // The value lives in a global heap collection; a corrupt one would make
+    // H5Aread spin for ever (data/global_heap_check.h).
+    Handle owner(H5Iget_file_id(attr.get()));
+    if (owner.valid()) check_global_heaps(owner.get(), file, "attribute " + name);
     Handle mem(H5Tcopy(H5T_C_S1));
     H5Tset_size(mem.get(), H5T_VARIABLE);
     char* p = nullptr;

@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/sha256.h"
+#include "data/global_heap_check.h"
 #include "data/h5_lock.h"
 
 namespace ig {
@@ -254,6 +255,9 @@ Scores read_scores(const std::string& path) {
       s.lengths = read_ints(f, "lengths", path);
       if (has_link(f, "image_embeddings")) s.image_embeddings = read_floats(f, "image_embeddings", 3, path);
       if (has_link(f, "text_embeddings")) s.text_embeddings = read_floats(f, "text_embeddings", 3, path);
+      // The string attributes' values live in global heap collections; a
+      // corrupt one would make their read spin for ever (data/global_heap_check.h).
+      h5::check_global_heaps(f.getId(), path, "string attributes");
       s.vlm = read_str_attr(f, "vlm", "", path);
       s.logit_scale = read_num_attr(f, "logit_scale", 100.0, path);
       s.demos = read_str_attr(f, "demos", "", path);
@@ -293,6 +297,7 @@ Scores import_precomputed_scores(const std::string& path, const DemoReader& demo
       if (has_link(f, "image_embeddings")) img = read_floats(f, "image_embeddings", 3, path);
       if (has_link(f, "text_embeddings")) txt = read_floats(f, "text_embeddings", 3, path);
       if (has_link(f, "lengths")) lengths = read_ints(f, "lengths", path);
+      h5::check_global_heaps(f.getId(), path, "string attributes");
       s.vlm = read_str_attr(f, "vlm", "precomputed", path);
       s.logit_scale = read_num_attr(f, "logit_scale", 100.0, path);
       s.frame_stride = static_cast<int>(read_num_attr(f, "frame_stride", 1, path));
