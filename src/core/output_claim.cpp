@@ -27,6 +27,15 @@ static bool is_temporary_name(const std::string& n) {
 
 static bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
+// The temporaries (.FILE.tmp.<pid>) inside a directory output, e.g. a
+// checkpoint a killed `policy train` was writing, or inside the state
+// directory a run keeps beside a file output (only while holding the lock).
+static void remove_stale_temporaries_inside(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_regular_file(ec) && is_temporary_name(e.path().filename().string())) fs::remove(e.path(), ec);
+}
+
 void remove_stale_temporaries(const std::string& target) {
   const fs::path p(target);
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
@@ -39,15 +48,10 @@ void remove_stale_temporaries(const std::string& target) {
     const std::string n = e.path().filename().string();
     if (starts_with(n, own) || (starts_with(n, kept) && is_temporary_name(n))) fs::remove(e.path(), ec);
   }
-}
-
-// The temporaries (.FILE.tmp.<pid>) inside a directory output, e.g. a
-// checkpoint a killed `policy train` was writing (only while holding the
-// directory's lock).
-static void remove_stale_temporaries_inside(const std::string& dir) {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.is_regular_file(ec) && is_temporary_name(e.path().filename().string())) fs::remove(e.path(), ec);
+  // Inside the state directory kept beside it (.NAME.resume/: `score`'s
+  // per-trajectory embeddings, `ground`'s training state, `demos
+  // generate`'s parts), a file a killed run was writing.
+  remove_stale_temporaries_inside(hidden_beside(target, ".resume"));
 }
 
 static void check_writable(const NamedPath& out) {

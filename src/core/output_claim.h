@@ -40,8 +40,9 @@ class OutputClaim {
 bool same_file(const std::string& a, const std::string& b);
 
 // Removes .NAME.tmp.* beside `target`, and the temporaries of the state a run
-// keeps beside it (..NAME.resume.json.tmp.<pid>); call only while holding its
-// lock. (Inside a directory output the claim removes every .FILE.tmp.<pid>.)
+// keeps beside it (..NAME.resume.json.tmp.<pid>, and .FILE.tmp.<pid> inside
+// .NAME.resume/); call only while holding its lock. (Inside a directory
+// output the claim removes every .FILE.tmp.<pid>.)
 void remove_stale_temporaries(const std::string& target);
 
 }  // namespace ig

@@ -140,6 +140,15 @@ TEST(OutputClaim, TemporariesOfStateBesideAnOutputAndInsideAModelDirectoryAreRem
   EXPECT_TRUE(fs::exists(d / "..results.json.resume.json.tmp.x"));  // not a temporary's name
   EXPECT_TRUE(fs::exists(d / "results.json.tmp.123"));
 
+  // Inside the state directory beside a file output (`score`'s per-trajectory
+  // embeddings, `ground`'s training state): the file a killed run was writing.
+  const auto kept = d / ".s.h5.resume";
+  fs::create_directories(kept);
+  for (const char* n : {".traj_3.safetensors.tmp.123", "traj_2.safetensors"}) touch(kept / n);
+  EXPECT_EQ(error_of([&] { ig::OutputClaim c({{"--out", (d / "s.h5").string()}}, {}); }), "");
+  EXPECT_FALSE(fs::exists(kept / ".traj_3.safetensors.tmp.123"));
+  EXPECT_TRUE(fs::exists(kept / "traj_2.safetensors"));
+
   const auto m = d / "m";
   fs::create_directories(m);
   for (const char* n : {".checkpoint_000020.pt.tmp.123", ".latest.json.tmp.123", "checkpoint_000020.pt", ".notes"})
