@@ -49,12 +49,19 @@ void save_checkpoint(const std::string& dir, PolicyNetwork& net, torch::optim::O
 }
 
 nlohmann::json read_checkpoint_meta(const std::string& dir, int64_t step) {
-  const std::string name = step < 0 ? "latest.json" : meta_name(step);
-  const std::string path = path_in(dir, name);
-  if (!fs::exists(path)) {
-    if (step < 0) fail(path, "file", "no policy model here (infoground policy train writes DIR/latest.json)");
-    fail(path, "file", "no checkpoint at step " + std::to_string(step) + " in " + dir);
+  // step < 0 reads the newest checkpoint_<N>.json, not latest.json: each
+  // checkpoint's .json is renamed into place before latest.json is, so a
+  // kill between the two leaves latest.json one checkpoint behind (or, at
+  // the first checkpoint, absent) while the newer checkpoint is complete.
+  if (step < 0) {
+    const auto steps = checkpoint_steps(dir);
+    if (steps.empty())
+      fail(path_in(dir, meta_name(0)), "file",
+           "no policy model here (infoground policy train writes DIR/checkpoint_<step>.json)");
+    step = steps.back();
   }
+  const std::string path = path_in(dir, meta_name(step));
+  if (!fs::exists(path)) fail(path, "file", "no checkpoint at step " + std::to_string(step) + " in " + dir);
   const nlohmann::json m = read_json(path);
   if (!m.is_object() || m.value("kind", "") != "policy-checkpoint")
     fail(path, "kind", "not a policy checkpoint (expected \"policy-checkpoint\")");
@@ -62,6 +69,8 @@ nlohmann::json read_checkpoint_meta(const std::string& dir, int64_t step) {
     fail(path, "version", "unsupported version (this program reads " + std::to_string(kCheckpointVersion) + ")");
   for (const char* f : {"step", "weights", "weights_bytes", "weights_crc32", "config", "task"})
     if (!m.contains(f)) fail(path, f, "missing");
+  if (!m.at("step").is_number_integer() || m.at("step").get<int64_t>() != step)
+    fail(path, "step", "does not match the file name's step " + std::to_string(step));
   policy_config_from_json(m.at("config"), path);  // validates
   return m;
 }

@@ -8,8 +8,9 @@
 //                               generator state, the .pt's size and CRC-32
 //   DIR/latest.json             a copy of the newest checkpoint's metadata
 //
-// Each file is written to a temporary name and renamed; latest.json last,
-// so a reader (or a resumed run) only ever finds a complete checkpoint. The
+// Each file is written to a temporary name and renamed; latest.json last.
+// Readers (policy eval, a resumed run) take the newest checkpoint_<step>.json,
+// complete once it exists; latest.json is for people and outside tools. The
 // .pt's size and checksum are checked before LibTorch parses it, so a
 // truncated or corrupted file is a one-line error, not a crash.
 #include <cstdint>
@@ -32,8 +33,10 @@ std::string checkpoint_weights_name(int64_t step);  // "checkpoint_000500.pt"
 void save_checkpoint(const std::string& dir, PolicyNetwork& net, torch::optim::Optimizer* optimizer,
                      nlohmann::json meta);
 
-// The metadata of the newest checkpoint (step < 0) or of checkpoint `step`;
-// throws ig::Error naming the file if DIR is not a model directory.
+// The metadata of checkpoint `step`, or with step < 0 of the newest
+// checkpoint_<N>.json in DIR (not latest.json, which a kill can leave one
+// checkpoint behind or absent); throws ig::Error naming the file if DIR is
+// not a model directory or the file's step is not its name's.
 nlohmann::json read_checkpoint_meta(const std::string& dir, int64_t step = -1);
 // Steps of every checkpoint in DIR, ascending.
 std::vector<int64_t> checkpoint_steps(const std::string& dir);

@@ -254,6 +254,34 @@ TEST_F(PolicyTraining, AResumedRunWritesTheFilesOfAnUninterruptedOne) {
   EXPECT_EQ(compared, 7);  // 3 checkpoints' .pt and .json, latest.json
 }
 
+// A kill between a checkpoint's .json and latest.json leaves latest.json one
+// checkpoint behind, or absent at the first: a reader (policy eval) still
+// gets the newest complete checkpoint, not latest.json's.
+TEST_F(PolicyTraining, AReaderUsesTheNewestCheckpointWhateverLatestJsonSays) {
+  Scratch s("latest");
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  const fs::path m = s / "m";
+  train_policy(d, options("cotpc", m.string()));
+  const auto whole = load_policy(m.string());
+  ASSERT_EQ(whole.meta.at("step"), 12);
+  fs::copy_file(m / "checkpoint_000008.json", m / "latest.json", fs::copy_options::overwrite_existing);
+  auto stale = load_policy(m.string());
+  EXPECT_EQ(stale.meta.at("step"), 12);
+  expect_same_weights(*whole.net, *stale.net);
+  fs::remove(m / "latest.json");
+  EXPECT_EQ(read_checkpoint_meta(m.string()).at("step"), 12);
+  EXPECT_EQ(read_checkpoint_meta(m.string(), 8).at("step"), 8);
+  // A checkpoint's .json renamed to another step's name is refused.
+  fs::copy_file(m / "checkpoint_000008.json", m / "checkpoint_000016.json");
+  try {
+    read_checkpoint_meta(m.string());
+    ADD_FAILURE() << "accepted";
+  } catch (const ig::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint_000016.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("step"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(PolicyTraining, ADirectoryOfAnotherRunIsAnError) {
   Scratch s("other_run");
   const auto d = load_training_data(data.demos, data.keys, 500, 0);
