@@ -4,6 +4,11 @@
 //   --vlm synthetic --preset low|medium|high --seed S   noise model from ground truth (docs/synthetic-vlm.md)
 //   --vlm precomputed --from FILE                       import scores/embeddings computed elsewhere
 //   --vlm clip --weights PATH [--batch B --stride S --cache DIR]   native CLIP (docs/clip.md)
+// CLIP without --cache keeps each finished trajectory's embeddings in
+// .NAME.resume/ beside the output, so the same command after a kill
+// continues there; the directory is removed once the scores are written.
+// The synthetic VLM and an import take seconds and redo their work.
+#include <filesystem>
 #include <memory>
 
 #include "cli/command.h"
@@ -11,6 +16,7 @@
 #include "concepts/concept_spec.h"
 #include "core/error.h"
 #include "core/output_claim.h"
+#include "core/paths.h"
 #include "data/demo_file.h"
 #include "vlm/provider.h"
 #include "vlm/scores_file.h"
@@ -48,7 +54,7 @@ std::unique_ptr<ig::CompatibilityProvider> make_provider(const ScoreArgs& a) {
   ig::fail("--vlm", "unknown provider '" + a.vlm + "' (expected synthetic, precomputed or clip)");
 }
 
-void run(const ScoreArgs& a) {
+void run(ScoreArgs a) {
   const ig::OutputClaim claim({{"--out", a.out}},
                               {{"--demos", a.demos}, {"--demos (its .json)", ig::demo_json_path(a.demos)},
                                {"--concepts", a.concepts}, {"--from", a.from}, {"--weights", a.clip.weights},
@@ -63,6 +69,13 @@ void run(const ScoreArgs& a) {
       if (spec.concepts[k].event.empty())
         ig::fail(a.concepts, "concepts[" + std::to_string(k) + "].event",
                  "the synthetic VLM is built from ground-truth events; this concept has none");
+  std::string resume_dir;
+  if (a.vlm == "clip" && a.clip.cache_dir.empty()) {
+    // The cache's tags (weights, demo file, episode, stride, frames) tell a
+    // stale entry from a usable one, so what another job left is redone.
+    resume_dir = ig::hidden_beside(a.out, ".resume");
+    a.clip.cache_dir = resume_dir;
+  }
   auto provider = make_provider(a);
   ig::Scores s = provider->compute(demos, spec);
   s.demos = a.demos;
@@ -71,6 +84,10 @@ void run(const ScoreArgs& a) {
   if (a.logit_scale > 0) s.logit_scale = a.logit_scale;
   ig::validate_scores_against(s, a.out, demos, spec);
   ig::write_scores(a.out, s);
+  if (!resume_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::remove_all(resume_dir, ec);
+  }
   std::printf("wrote %s: %s scores [N=%lld, K=%lld, M=%lld, Tmax=%lld]%s, logit scale %g\n", a.out.c_str(),
               s.vlm.c_str(), static_cast<long long>(s.N()), static_cast<long long>(s.K()),
               static_cast<long long>(s.M()), static_cast<long long>(s.Tmax()),
@@ -88,7 +105,7 @@ void setup(CLI::App& app) {
   sub->add_option("--vocab", a->clip.vocab, "clip: bpe_simple_vocab_16e6.txt.gz (default: next to the weights)");
   sub->add_option("--batch", a->clip.batch, "clip: images per forward pass")->capture_default_str();
   sub->add_option("--stride", a->clip.stride, "clip: embed every s-th frame, interpolate the rest")->capture_default_str();
-  sub->add_option("--cache", a->clip.cache_dir, "clip: directory of per-trajectory embeddings; a rerun resumes from it");
+  sub->add_option("--cache", a->clip.cache_dir, "clip: directory of per-trajectory embeddings, kept; a rerun resumes from it (without it: .OUT.resume/ beside --out, removed when done)");
   sub->add_option("--logit-scale", a->logit_scale, "override the logit scale tau stored with the scores");
   sub->add_option("--demos", a->demos, "demonstrations (.h5)")->required();
   sub->add_option("--concepts", a->concepts, "concept spec (.json)")->required();

@@ -300,3 +300,49 @@ TEST(Reliability, DemosGenerateResumesAfterSigkill) {
   EXPECT_EQ(slurp(ws / ("run/" + kDemoName + ".json")), ref_json);
   EXPECT_EQ(ws.names_in("run"), (std::vector<std::string>{kDemoName + ".h5", kDemoName + ".json"}));
 }
+
+// `score --vlm clip` without --cache, killed before any trajectory is done
+// and twice after some (the scores file itself is written atomically in
+// milliseconds, too short a window to aim at): its finished
+// trajectories' embeddings are kept in .NAME.resume/ beside the output, the
+// same command continues there and writes the bytes of an uninterrupted run,
+// and nothing hidden is left afterwards.
+TEST(Reliability, ClipScoreContinuesAfterSigkill) {
+  Workspace ws("clip_score");
+  ASSERT_EQ(ws.run("demos generate --task PickCube --num 16 --seed 5 --render 32 --out " + ws / "demos").code, 0);
+  std::string demos;
+  for (const auto& e : fs::directory_iterator(ws / "demos"))
+    if (e.path().extension() == ".h5") demos = e.path().string();
+  ASSERT_FALSE(demos.empty());
+  fs::create_directories(ws / "run");
+  const std::string score = "score --vlm clip --weights " + std::string(IG_SHARED_DIR) +
+                            "/fixtures/clip/tiny_vit.safetensors --batch 1 --demos " + demos + " --concepts " +
+                            kConcepts + " --out ";
+  ASSERT_EQ(ws.run(score + ws / "ref.h5").code, 0);
+  EXPECT_FALSE(fs::exists(ws / ".ref.h5.resume"));
+  const std::string out = ws / "run/s.h5", kept = ws / "run/.s.h5.resume";
+  auto done = [&] {
+    int n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(kept, ec)) n += e.path().extension() == ".safetensors";
+    return n;
+  };
+  const std::vector<std::pair<std::string, std::function<bool()>>> moments = {
+      {"early", [&] { return fs::exists(ws / "run/.s.h5.lock"); }},
+      {"after 3 trajectories", [&] { return done() >= 3; }},
+      {"after 9 trajectories", [&] { return done() >= 9; }},
+  };
+  for (const auto& [name, moment] : moments) {
+    const pid_t pid = ws.start(score + out, ws / "kill.err");
+    const bool reached = wait_for(moment);
+    kill(pid, SIGKILL);
+    wait_exit(pid);
+    EXPECT_TRUE(reached) << name;
+    ASSERT_FALSE(fs::exists(out)) << "not killed mid-run (" << name << ")";
+  }
+  EXPECT_GE(done(), 9);
+  const CliRun r = ws.run(score + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(out), slurp(ws / "ref.h5"));
+  EXPECT_EQ(ws.names_in("run"), (std::vector<std::string>{"s.h5"}));
+}
