@@ -119,6 +119,11 @@ TRAIN=(policy train --demos "$W/in/$NAME.h5" --keys "$W/in/keys.json" --arch cot
 stress "demos generate" "d/$NAME.h5 d/$NAME.json" demos generate --task PickCube --num 30 --seed 7 --out d
 stress "score" "scores.h5" score --vlm synthetic --preset medium --demos "$W/in/$NAME.h5" \
   --concepts "$W/in/concepts.json" --out scores.h5
+# CLIP (the tests' tiny model, frames replayed and rendered at its 32 px):
+# finished trajectories are kept in .scores.h5.resume/ and continued from.
+SHARED=${IG_SHARED_DIR:-$ROOT/../shared}
+stress "score (CLIP)" "scores.h5" score --vlm clip --weights "$SHARED/fixtures/clip/tiny_vit.safetensors" \
+  --batch 4 --demos "$W/in/$NAME.h5" --concepts "$W/in/concepts.json" --out scores.h5
 stress "ground (KSL-Net)" "keys.json" ground --demos "$W/in/$NAME.h5" --concepts "$W/in/concepts.json" \
   --scores "$W/in/scores.h5" --epochs 60 --out keys.json
 # A checkpoint's .json (and latest.json, a copy of the newest) records the
@@ -129,7 +134,9 @@ for s in 000025 000050 000075 000100; do CK+=" m/checkpoint_$s.pt m/checkpoint_$
 stress "policy train (CoTPC)" "$CK m/latest.json@seconds" "${TRAIN[@]}" --out m
 # results.json's summary holds the rollouts' wall-clock times (all runs
 # together) and the rate derived from them; the episodes and rates must be
-# the same bytes.
+# the same bytes. 80 unseen episodes in batches of 2 (40 batches, about 22 s
+# of CPU), so the kills land in many batches; 160 steps stay inside the
+# model's global position table (context 30, 141 rows).
 stress "policy eval" \
   "results.json@summary.seconds,summary.network_seconds,summary.physics_seconds,summary.episodes_per_second" \
-  policy eval --model "$W/in/model" --split seen --episodes 20 --envs 2 --max-steps 100 --out results.json
+  policy eval --model "$W/in/model" --split unseen --episodes 80 --envs 2 --max-steps 160 --out results.json

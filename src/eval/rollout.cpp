@@ -68,6 +68,14 @@ std::vector<EpisodeOutcome> run_rollouts(policy::PolicyNetwork& net, const std::
       fail("model", "config.state_dim", std::to_string(S) + ", but " + task + "'s observation has " +
                                             std::to_string(envs.back()->obs_dim()) + " dimensions");
   }
+  // The window's first step indexes the global position table: at the last
+  // step it is max_steps - context, which must be a row of the table (else
+  // LibTorch's index_select fails with a stack dump, not one line).
+  if (cfg.is_transformer() && opt.max_steps - cfg.context >= cfg.max_timestep)
+    fail("--max-steps", std::to_string(opt.max_steps) + " steps with the model's context of " +
+                            std::to_string(cfg.context) + " need global position row " +
+                            std::to_string(opt.max_steps - cfg.context) + "; the model has rows 0.." +
+                            std::to_string(cfg.max_timestep - 1) + " (config.max_timestep)");
   std::vector<EpisodeOutcome> out(configs.size());
   for (size_t start = 0; start < configs.size(); start += static_cast<size_t>(E)) {
     const int n = static_cast<int>(std::min<size_t>(static_cast<size_t>(E), configs.size() - start));

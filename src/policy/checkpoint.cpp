@@ -56,8 +56,7 @@ nlohmann::json read_checkpoint_meta(const std::string& dir, int64_t step) {
   if (step < 0) {
     const auto steps = checkpoint_steps(dir);
     if (steps.empty())
-      fail(path_in(dir, meta_name(0)), "file",
-           "no policy model here (infoground policy train writes DIR/checkpoint_<step>.json)");
+      fail(dir, "", "no policy model here (no checkpoint_<step>.json; infoground policy train writes them)");
     step = steps.back();
   }
   const std::string path = path_in(dir, meta_name(step));

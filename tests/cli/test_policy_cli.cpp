@@ -259,13 +259,18 @@ TEST_F(PolicyCli, EvalBadInputs) {
   expect_error(eval("--envs 0 --out " + out), "--envs", out);
   expect_error(eval("--split seen --episodes 99 --out " + out), "--episodes", out);
   expect_error(eval("--checkpoint 3 --out " + out), "checkpoint_000003.json", out);
-  expect_error("policy eval --model " + p("nowhere") + " --out " + out, "latest.json", out);
+  expect_error("policy eval --model " + p("nowhere") + " --out " + out, "no policy model here", out);
+  // More steps than the model's global position table covers (200 steps with its context of 20 need rows up to 180; it has 141).
+  expect_error(eval("--split unseen --episodes 1 --max-steps 200 --out " + out), "--max-steps", out);
   expect_error(eval("--out " + p("no/such/dir/r.json")), "no/such/dir", p("no/such/dir/r.json"));
-  // A model directory for another task (and so another observation size).
+  // A model directory for another task (and so another observation size);
+  // a reader takes the newest checkpoint's .json, not latest.json.
   fs::copy(p("m"), p("stack"), fs::copy_options::recursive);
-  auto meta = ig::read_json(p("stack/latest.json"));
+  std::string newest = p("stack/" + ig::policy::checkpoint_weights_name(ig::policy::checkpoint_steps(p("stack")).back()));
+  newest.replace(newest.size() - 3, 3, ".json");  // checkpoint_<step>.pt -> .json
+  auto meta = ig::read_json(newest);
   meta["task"] = "StackCube";
-  ig::write_json_atomic(p("stack/latest.json"), meta);
+  ig::write_json_atomic(newest, meta);
   expect_error("policy eval --model " + p("stack") + " --split unseen --episodes 1 --out " + out, "state_dim", out);
   // A truncated checkpoint.
   fs::copy(p("m"), p("trunc"), fs::copy_options::recursive);
