@@ -134,7 +134,7 @@ for s in 000025 000050 000075 000100; do CK+=" m/checkpoint_$s.pt m/checkpoint_$
 stress "policy train (CoTPC)" "$CK m/latest.json@seconds" "${TRAIN[@]}" --out m
 # results.json's summary holds the rollouts' wall-clock times (all runs
 # together) and the rate derived from them; the episodes and rates must be
-# the same bytes. 80 unseen episodes in batches of 2 (40 batches, about 22 s
+# the same bytes. 80 unseen episodes in batches of 2 (40 batches, about 21 s
 # of CPU), so the kills land in many batches; 160 steps stay inside the
 # model's global position table (context 30, 141 rows).
 stress "policy eval" \
