@@ -13,6 +13,7 @@
 #include "data/h5_io.h"
 #include "data/h5_lock.h"
 #include "demo_test_util.h"
+#include "../support/corrupt_global_heap.h"
 #include "../support/error_of.h"
 
 namespace fs = std::filesystem;
@@ -322,6 +323,19 @@ TEST(DemoFile, RejectsRealBrokenFiles) {
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     std::printf("%s\n", msg.c_str());
   }
+}
+
+// The pair id is a variable-length string: a corrupt global heap under it
+// is one line, not libhdf5 spinning for ever (data/global_heap_check.h).
+TEST(DemoFile, ACorruptGlobalHeapIsAnErrorNotAHang) {
+  TempDir dir("gcol");
+  write_file(dir / "t.h5", {ig::test::synthetic_episode(0, 5)});
+  const int64_t at = ig::test::corrupt_global_heap(dir / "t.h5");
+  ASSERT_GE(at, 0);
+  const std::string msg = error_of([&] { ig::DemoReader r(dir / "t.h5"); });
+  EXPECT_TRUE(has(msg, dir / "t.h5")) << msg;
+  EXPECT_TRUE(has(msg, "attribute pair_id: corrupt global heap collection at byte " + std::to_string(at))) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
 
 TEST(DemoFile, RejectsMissingOrMismatchedJson) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 
+#include "../support/corrupt_global_heap.h"
 #include "core/error.h"
 #include "vlm/scores_file.h"
 #include "toy_demos.h"
@@ -142,26 +143,8 @@ TEST(ScoresFile, BrokenFilesAreClearErrors) {
 TEST(ScoresFile, ACorruptGlobalHeapIsAnErrorNotAHang) {
   ig::toy::Scratch d("scores_gcol");
   ig::write_scores(d / "s.h5", toy_scores(2));
-  std::string bytes;
-  {
-    std::ifstream in(d / "s.h5", std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  const size_t at = bytes.find("GCOL");
-  ASSERT_NE(at, std::string::npos);
-  auto u64 = [&](size_t o) {
-    uint64_t v = 0;
-    for (int b = 7; b >= 0; --b) v = (v << 8) | static_cast<unsigned char>(bytes[o + b]);
-    return v;
-  };
-  // Walk the objects (index, refs, reserved, size; padded to 8) to the free space (index 0).
-  const uint64_t size = u64(at + 8);
-  size_t p = at + 16;
-  while (p + 16 <= at + size && (bytes[p] != 0 || bytes[p + 1] != 0))
-    p += 16 + (u64(p + 8) + 7) / 8 * 8;
-  ASSERT_LE(p + 16, at + size);
-  for (int b = 0; b < 8; ++b) bytes[p + 8 + b] = 0;
-  std::ofstream(d / "s.h5", std::ios::binary | std::ios::trunc) << bytes;
+  const int64_t at = ig::test::corrupt_global_heap(d / "s.h5");
+  ASSERT_GE(at, 0);
   const std::string e = error_of([&] { ig::read_scores(d / "s.h5"); });
   EXPECT_TRUE(has(e, d / "s.h5")) << e;
   EXPECT_TRUE(has(e, "corrupt global heap collection at byte " + std::to_string(at))) << e;
