@@ -148,6 +148,35 @@ TEST(ClipLoaders, TruncatedSafetensorsNamesTheTensor) {
   EXPECT_NE(error_of([&] { read_safetensors(path); }).find("too short"), std::string::npos);
 }
 
+// Header numbers that are not int64_t integers: a float past its range in
+// data_offsets (the fuzzer's finding: undefined behaviour in nlohmann's
+// conversion), a float shape, a shape whose product overflows, a dtype that
+// is not a string. Each is one line naming the tensor's field.
+TEST(ClipLoaders, SafetensorsHeaderNumbersMustBeIntegers) {
+  const fs::path dir = scratch("st_ints");
+  auto write = [&](const std::string& header) {
+    const std::string path = (dir / "h.safetensors").string();
+    std::ofstream f(path, std::ios::binary);
+    uint64_t n = header.size();
+    for (int i = 0; i < 8; ++i) f.put(static_cast<char>((n >> (8 * i)) & 0xff));
+    f << header << std::string(32, '\0');
+    return path;
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"c": {"dtype": "I64", "shape": [3], "data_offsets": [0, 5.555555555555555e72]}})", "c.data_offsets"},
+      {R"({"c": {"dtype": "I64", "shape": [3], "data_offsets": [0, 18446744073709551615]}})", "c.data_offsets"},
+      {R"({"c": {"dtype": "F32", "shape": [2.5], "data_offsets": [0, 8]}})", "c.shape"},
+      {R"({"c": {"dtype": "F32", "shape": [4294967296, 4294967296], "data_offsets": [0, 8]}})", "c.shape"},
+      {R"({"c": {"dtype": 7, "shape": [2], "data_offsets": [0, 8]}})", "c.dtype"},
+  };
+  for (const auto& [header, field] : cases) {
+    const std::string path = write(header);
+    const std::string err = error_of([&] { read_safetensors(path); });
+    EXPECT_NE(err.find(path + ": " + field), std::string::npos) << header << "\n" << err;
+    EXPECT_EQ(err.find('\n'), std::string::npos) << err;
+  }
+}
+
 TEST(ClipLoaders, MissingAndMisshapedTensorsAreNamed) {
   auto st = read_safetensors(fixture("tiny_vit.safetensors"));
   const fs::path dir = scratch("broken");

@@ -1,5 +1,6 @@
 #include "clip/weights/safetensors_file.h"
 
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -34,6 +35,22 @@ const DtypeInfo* dtype_by_torch(torch::Dtype t) {
   for (const auto& d : kDtypes)
     if (t == d.dtype) return &d;
   return nullptr;
+}
+
+// A header number that must be an integer of int64_t's range. nlohmann's
+// get<int64_t>() converts a float too, and one past that range (5.6e72 in
+// "data_offsets", a fuzzer finding) is undefined behaviour, not an error.
+int64_t header_int(const nlohmann::json& v, const std::string& path, const std::string& field) {
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<uint64_t>() > static_cast<uint64_t>(INT64_MAX)))
+    fail(path, field, "expected an integer, got " + v.dump().substr(0, 40));
+  return v.get<int64_t>();
+}
+
+std::vector<int64_t> header_ints(const nlohmann::json& v, const std::string& path, const std::string& field) {
+  if (!v.is_array()) fail(path, field, "expected an array of integers");
+  std::vector<int64_t> out;
+  for (const auto& x : v) out.push_back(header_int(x, path, field));
+  return out;
 }
 
 }  // namespace
@@ -78,15 +95,18 @@ SafetensorsFile read_safetensors(const std::string& path) {
     const auto& e = *it;
     if (!e.is_object() || !e.contains("dtype") || !e.contains("shape") || !e.contains("data_offsets"))
       fail(path, name, "expected {dtype, shape, data_offsets}");
+    if (!e["dtype"].is_string()) fail(path, name + ".dtype", "expected a string");
     const DtypeInfo* dt = dtype_by_name(e["dtype"].get<std::string>());
     if (!dt) fail(path, name, "unsupported dtype " + e["dtype"].get<std::string>());
-    std::vector<int64_t> shape = e["shape"].get<std::vector<int64_t>>();
+    std::vector<int64_t> shape = header_ints(e["shape"], path, name + ".shape");
     int64_t numel = 1;
     for (int64_t s : shape) {
       if (s < 0) fail(path, name, "negative dimension");
+      // The product and its bytes must stay in int64_t (signed overflow is undefined).
+      if (s > 0 && numel > INT64_MAX / s / dt->size) fail(path, name + ".shape", "too many elements");
       numel *= s;
     }
-    const auto offs = e["data_offsets"].get<std::vector<int64_t>>();
+    const auto offs = header_ints(e["data_offsets"], path, name + ".data_offsets");
     if (offs.size() != 2 || offs[0] < 0 || offs[1] < offs[0])
       fail(path, name, "bad data_offsets");
     if (offs[1] - offs[0] != numel * dt->size)
