@@ -25,17 +25,33 @@ bool has_link(const H5::H5File& f, const std::string& name) {
   return H5Lexists(f.getId(), name.c_str(), H5P_DEFAULT) > 0;
 }
 
-std::vector<int64_t> dataset_dims(const H5::DataSet& ds) {
+// A dataset's shape, checked against what the file can hold before anything
+// is allocated: a corrupt dataspace can claim dimensions whose product
+// overflows int64_t (undefined behaviour; a fuzzer finding) or needs more
+// memory than exists. The values must come from the file's bytes, at most
+// deflate's largest ratio (1032:1) smaller, plus 1 MiB for fill values.
+std::vector<int64_t> dataset_dims(const H5::DataSet& ds, const std::string& name, const std::string& where) {
   const H5::DataSpace sp = ds.getSpace();
   std::vector<hsize_t> d(sp.getSimpleExtentNdims());
   sp.getSimpleExtentDims(d.data());
-  return {d.begin(), d.end()};
+  const std::vector<int64_t> dims(d.begin(), d.end());
+  uint64_t count = 1;
+  for (const hsize_t n : d) {
+    if (n > 0 && count > (uint64_t{1} << 40) / n) fail(where, name, "shape " + dims_str(dims) + " is too large");
+    count *= n;
+  }
+  const uint64_t bytes = count * 4, stored = H5Dget_storage_size(ds.getId());
+  if (bytes > stored * 1032 + (uint64_t{1} << 20))
+    fail(where, name,
+         "shape " + dims_str(dims) + " needs " + std::to_string(bytes) + " bytes; the file stores " +
+             std::to_string(stored) + " for it (corrupt dataspace?)");
+  return dims;
 }
 
 Array<float> read_floats(const H5::H5File& f, const std::string& name, int rank, const std::string& where) {
   const H5::DataSet ds = f.openDataSet(name);
   if (ds.getTypeClass() != H5T_FLOAT) fail(where, name, "expected a float dataset");
-  Array<float> a(dataset_dims(ds));
+  Array<float> a(dataset_dims(ds, name, where));
   if (a.ndim() != rank)
     fail(where, name, "expected " + std::to_string(rank) + " dimensions, found shape " + dims_str(a.shape));
   if (a.size() > 0) ds.read(a.data.data(), H5::PredType::NATIVE_FLOAT);
@@ -45,7 +61,7 @@ Array<float> read_floats(const H5::H5File& f, const std::string& name, int rank,
 std::vector<int32_t> read_ints(const H5::H5File& f, const std::string& name, const std::string& where) {
   const H5::DataSet ds = f.openDataSet(name);
   if (ds.getTypeClass() != H5T_INTEGER) fail(where, name, "expected an integer dataset");
-  const auto d = dataset_dims(ds);
+  const auto d = dataset_dims(ds, name, where);
   if (d.size() != 1) fail(where, name, "expected 1 dimension, found shape " + dims_str(d));
   std::vector<int32_t> v(d[0]);
   if (!v.empty()) ds.read(v.data(), H5::PredType::NATIVE_INT32);

@@ -151,6 +151,25 @@ TEST(ScoresFile, ACorruptGlobalHeapIsAnErrorNotAHang) {
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
+// A dataspace claiming more than the file holds (a fuzzer finding: the
+// shape's product overflowed int64_t) is one line before any allocation.
+TEST(ScoresFile, AShapeTheFileCannotHoldIsAnError) {
+  ig::toy::Scratch d("scores_shape");
+  ASSERT_EQ(python("import h5py, numpy as np\n"
+                   "for name, shape in (('huge', (2**20, 2**20, 10, 10)), ('overflow', (2**31, 2**31, 2**31, 12))):\n"
+                   "    with h5py.File('" + d / "' + name + '.h5" + "', 'w') as f:\n"
+                   "        f.create_dataset('scores', shape=shape, dtype='f4', chunks=(1, 1, 1, 8))\n"
+                   "        f['lengths'] = np.array([6], 'i4')\n"
+                   "        f.attrs['version'] = np.int32(1)\n",
+                   d.path.string()),
+            0);
+  for (const char* name : {"huge", "overflow"}) {
+    const std::string e = error_of([&] { ig::read_scores(d / (std::string(name) + ".h5")); });
+    EXPECT_TRUE(has(e, "scores: shape [")) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
 TEST(ScoresFile, EmptyDemoFileIsRejected) {
   ig::toy::Scratch d("scores_empty");
   std::string e = error_of([&] {
