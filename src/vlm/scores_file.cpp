@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/sha256.h"
+#include "data/global_heap_check.h"
 #include "data/h5_lock.h"
 
 namespace ig {
@@ -24,17 +25,33 @@ bool has_link(const H5::H5File& f, const std::string& name) {
   return H5Lexists(f.getId(), name.c_str(), H5P_DEFAULT) > 0;
 }
 
-std::vector<int64_t> dataset_dims(const H5::DataSet& ds) {
+// A dataset's shape, checked against what the file can hold before anything
+// is allocated: a corrupt dataspace can claim dimensions whose product
+// overflows int64_t (undefined behaviour; a fuzzer finding) or needs more
+// memory than exists. The values must come from the file's bytes, at most
+// deflate's largest ratio (1032:1) smaller, plus 1 MiB for fill values.
+std::vector<int64_t> dataset_dims(const H5::DataSet& ds, const std::string& name, const std::string& where) {
   const H5::DataSpace sp = ds.getSpace();
   std::vector<hsize_t> d(sp.getSimpleExtentNdims());
   sp.getSimpleExtentDims(d.data());
-  return {d.begin(), d.end()};
+  const std::vector<int64_t> dims(d.begin(), d.end());
+  uint64_t count = 1;
+  for (const hsize_t n : d) {
+    if (n > 0 && count > (uint64_t{1} << 40) / n) fail(where, name, "shape " + dims_str(dims) + " is too large");
+    count *= n;
+  }
+  const uint64_t bytes = count * 4, stored = H5Dget_storage_size(ds.getId());
+  if (bytes > stored * 1032 + (uint64_t{1} << 20))
+    fail(where, name,
+         "shape " + dims_str(dims) + " needs " + std::to_string(bytes) + " bytes; the file stores " +
+             std::to_string(stored) + " for it (corrupt dataspace?)");
+  return dims;
 }
 
 Array<float> read_floats(const H5::H5File& f, const std::string& name, int rank, const std::string& where) {
   const H5::DataSet ds = f.openDataSet(name);
   if (ds.getTypeClass() != H5T_FLOAT) fail(where, name, "expected a float dataset");
-  Array<float> a(dataset_dims(ds));
+  Array<float> a(dataset_dims(ds, name, where));
   if (a.ndim() != rank)
     fail(where, name, "expected " + std::to_string(rank) + " dimensions, found shape " + dims_str(a.shape));
   if (a.size() > 0) ds.read(a.data.data(), H5::PredType::NATIVE_FLOAT);
@@ -44,7 +61,7 @@ Array<float> read_floats(const H5::H5File& f, const std::string& name, int rank,
 std::vector<int32_t> read_ints(const H5::H5File& f, const std::string& name, const std::string& where) {
   const H5::DataSet ds = f.openDataSet(name);
   if (ds.getTypeClass() != H5T_INTEGER) fail(where, name, "expected an integer dataset");
-  const auto d = dataset_dims(ds);
+  const auto d = dataset_dims(ds, name, where);
   if (d.size() != 1) fail(where, name, "expected 1 dimension, found shape " + dims_str(d));
   std::vector<int32_t> v(d[0]);
   if (!v.empty()) ds.read(v.data(), H5::PredType::NATIVE_INT32);
@@ -254,6 +271,9 @@ Scores read_scores(const std::string& path) {
       s.lengths = read_ints(f, "lengths", path);
       if (has_link(f, "image_embeddings")) s.image_embeddings = read_floats(f, "image_embeddings", 3, path);
       if (has_link(f, "text_embeddings")) s.text_embeddings = read_floats(f, "text_embeddings", 3, path);
+      // The string attributes' values live in global heap collections; a
+      // corrupt one would make their read spin for ever (data/global_heap_check.h).
+      h5::check_global_heaps(f.getId(), path, "string attributes");
       s.vlm = read_str_attr(f, "vlm", "", path);
       s.logit_scale = read_num_attr(f, "logit_scale", 100.0, path);
       s.demos = read_str_attr(f, "demos", "", path);
@@ -293,6 +313,7 @@ Scores import_precomputed_scores(const std::string& path, const DemoReader& demo
       if (has_link(f, "image_embeddings")) img = read_floats(f, "image_embeddings", 3, path);
       if (has_link(f, "text_embeddings")) txt = read_floats(f, "text_embeddings", 3, path);
       if (has_link(f, "lengths")) lengths = read_ints(f, "lengths", path);
+      h5::check_global_heaps(f.getId(), path, "string attributes");
       s.vlm = read_str_attr(f, "vlm", "precomputed", path);
       s.logit_scale = read_num_attr(f, "logit_scale", 100.0, path);
       s.frame_stride = static_cast<int>(read_num_attr(f, "frame_stride", 1, path));

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 
+#include "../support/corrupt_global_heap.h"
 #include "core/error.h"
 #include "vlm/scores_file.h"
 #include "toy_demos.h"
@@ -134,6 +135,39 @@ TEST(ScoresFile, BrokenFilesAreClearErrors) {
                    d.path.string()),
             0);
   EXPECT_TRUE(has(error_of([&] { ig::read_scores(d / "nover.h5"); }), "version"));
+}
+
+// A string attribute's value lives in a global heap collection ("GCOL").
+// One whose free-space object claims 0 bytes made libhdf5's H5Aread loop
+// for ever (a fuzzer finding, docs/reliability.md); it is a one-line error.
+TEST(ScoresFile, ACorruptGlobalHeapIsAnErrorNotAHang) {
+  ig::toy::Scratch d("scores_gcol");
+  ig::write_scores(d / "s.h5", toy_scores(2));
+  const int64_t at = ig::test::corrupt_global_heap(d / "s.h5");
+  ASSERT_GE(at, 0);
+  const std::string e = error_of([&] { ig::read_scores(d / "s.h5"); });
+  EXPECT_TRUE(has(e, d / "s.h5")) << e;
+  EXPECT_TRUE(has(e, "corrupt global heap collection at byte " + std::to_string(at))) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
+// A dataspace claiming more than the file holds (a fuzzer finding: the
+// shape's product overflowed int64_t) is one line before any allocation.
+TEST(ScoresFile, AShapeTheFileCannotHoldIsAnError) {
+  ig::toy::Scratch d("scores_shape");
+  ASSERT_EQ(python("import h5py, numpy as np\n"
+                   "for name, shape in (('huge', (2**20, 2**20, 10, 10)), ('overflow', (2**31, 2**31, 2**31, 12))):\n"
+                   "    with h5py.File('" + d / "' + name + '.h5" + "', 'w') as f:\n"
+                   "        f.create_dataset('scores', shape=shape, dtype='f4', chunks=(1, 1, 1, 8))\n"
+                   "        f['lengths'] = np.array([6], 'i4')\n"
+                   "        f.attrs['version'] = np.int32(1)\n",
+                   d.path.string()),
+            0);
+  for (const char* name : {"huge", "overflow"}) {
+    const std::string e = error_of([&] { ig::read_scores(d / (std::string(name) + ".h5")); });
+    EXPECT_TRUE(has(e, "scores: shape [")) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
 }
 
 TEST(ScoresFile, EmptyDemoFileIsRejected) {
