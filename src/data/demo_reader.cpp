@@ -8,6 +8,7 @@
 #include "data/demo_file.h"
 #include "data/h5_io.h"
 #include "data/h5_lock.h"
+#include "data/symbol_table_check.h"
 
 namespace fs = std::filesystem;
 
@@ -71,6 +72,8 @@ void DemoReader::Impl::open_hdf5() {
     const std::string detail = h5::last_error_detail();
     fail(path, "", "not a readable HDF5 file (truncated or never closed?)" + (detail.empty() ? "" : " [" + detail + "]"));
   }
+  // The root group's links are listed next (data/symbol_table_check.h).
+  h5::check_symbol_table(file.get(), path, "/");
 }
 
 std::vector<std::string> DemoReader::Impl::trajectory_groups() const {

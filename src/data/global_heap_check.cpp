@@ -6,17 +6,11 @@
 #include <vector>
 
 #include "core/error.h"
+#include "data/hdf5_bytes.h"
 
 namespace ig::h5 {
 
 namespace {
-
-// Little-endian unsigned integer of n bytes (HDF5's encoding of lengths).
-uint64_t decode(const unsigned char* p, size_t n) {
-  uint64_t v = 0;
-  for (size_t i = n; i-- > 0;) v = (v << 8) | p[i];
-  return v;
-}
 
 // The walk of H5HG__cache_heap_deserialize (libhdf5 1.10, H5HGcache.c) over
 // one collection's bytes: "" if it ends, else why it would not.
@@ -42,12 +36,7 @@ std::string walk(const std::vector<unsigned char>& c, size_t length_bytes, uint6
 }  // namespace
 
 void check_global_heaps(hid_t file, const std::string& path, const std::string& field) {
-  size_t address_bytes = 8, length_bytes = 8;
-  const hid_t fcpl = H5Fget_create_plist(file);
-  if (fcpl >= 0) {
-    H5Pget_sizes(fcpl, &address_bytes, &length_bytes);
-    H5Pclose(fcpl);
-  }
+  const size_t length_bytes = format_sizes(file).length;
   if (length_bytes < 1 || length_bytes > 8) return;  // libhdf5 refuses such a file itself
   std::ifstream in(path, std::ios::binary);
   if (!in) return;  // libhdf5 has it open; its own read reports the error

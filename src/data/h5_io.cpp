@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "data/global_heap_check.h"
+#include "data/symbol_table_check.h"
 
 namespace ig::h5 {
 
@@ -98,6 +99,7 @@ std::vector<std::string> child_names(hid_t group) {
 Handle open_group(hid_t loc, const std::string& name, const std::string& file) {
   Handle g(H5Gopen2(loc, name.c_str(), H5P_DEFAULT));
   if (!g.valid()) fail_h5(file, name, "cannot open group");
+  check_symbol_table(g.get(), file, name);  // before its links are used (data/symbol_table_check.h)
   return g;
 }
 

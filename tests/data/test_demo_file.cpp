@@ -14,6 +14,7 @@
 #include "data/h5_lock.h"
 #include "demo_test_util.h"
 #include "../support/corrupt_global_heap.h"
+#include "../support/corrupt_symbol_table.h"
 #include "../support/error_of.h"
 
 namespace fs = std::filesystem;
@@ -336,6 +337,34 @@ TEST(DemoFile, ACorruptGlobalHeapIsAnErrorNotAHang) {
   EXPECT_TRUE(has(msg, dir / "t.h5")) << msg;
   EXPECT_TRUE(has(msg, "attribute pair_id: corrupt global heap collection at byte " + std::to_string(at))) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+// ManiSkill2's files keep their root group's links in a symbol table; an
+// undefined address in it is one line, not libhdf5 reading through a null
+// pointer (data/symbol_table_check.h; the fuzzer's crash was the heap's).
+TEST(DemoFile, AnUndefinedAddressInAnOldStyleGroupIsAnErrorNotACrash) {
+  using Part = ig::test::SymbolTablePart;
+  const std::vector<std::pair<Part, std::string>> cases = {
+      {Part::kHeapAddress, "the symbol table message at byte %d gives the undefined address for its local heap"},
+      {Part::kHeapDataSegment, "the local heap at byte %d gives the undefined address for its data segment"},
+      {Part::kBTreeChild, "the B-tree node at byte %d gives the undefined address for its child 0"},
+      {Part::kHeapSize, "the local heap at byte %d gives a data segment of 18446744073709551615 bytes that runs past"},
+  };
+  for (const auto& [part, expect] : cases) {
+    TempDir dir("stab");
+    fs::copy_file(kReal, dir / "t.h5");
+    fs::permissions(dir / "t.h5", fs::perms::owner_write, fs::perm_options::add);
+    const int64_t at = ig::test::corrupt_symbol_table(dir / "t.h5", part);
+    ASSERT_GE(at, 0);
+    char want[200];
+    std::snprintf(want, sizeof want, expect.c_str(), static_cast<int>(at));
+    const std::string msg = error_of([&] { ig::DemoReader r(dir / "t.h5"); });
+    EXPECT_TRUE(has(msg, dir / "t.h5")) << msg;
+    EXPECT_TRUE(has(msg, want)) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+  // The untouched file's root passes the check and reads.
+  EXPECT_GT(ig::DemoReader(kReal).size(), 0);
 }
 
 TEST(DemoFile, RejectsMissingOrMismatchedJson) {
