@@ -22,7 +22,7 @@ find_package(Threads REQUIRED)
 find_library(OSMESA_LIB OSMesa REQUIRED)
 find_path(HTTPLIB_INCLUDE httplib.h REQUIRED)
 find_library(PCRE2_LIB pcre2-8 REQUIRED)  # CLIP tokenizer: \p{L} \p{N} classes
-find_package(OpenSSL REQUIRED)  # SHA-256 fingerprints (core/sha256.h)
+find_package(OpenSSL REQUIRED)  # SHA-256 fingerprints (core/files/sha256.h)
 
 # `make test-asan` (build-asan/): AddressSanitizer + UndefinedBehaviorSanitizer
 # on everything compiled here; the LibTorch stages are left out there

@@ -16,8 +16,8 @@
 #include "core/runtime.h"
 #include "data/demo_file.h"
 #include "data/demo_summary.h"
-#include "data/h5_io.h"
-#include "data/h5_lock.h"
+#include "data/hdf5/h5_io.h"
+#include "data/hdf5/h5_lock.h"
 #include "sim/experts/expert.h"
 #include "sim/recording/demo_generation.h"
 

@@ -21,9 +21,9 @@
 #include "core/progress.h"
 #include "core/runtime.h"
 #include "eval/rollout.h"
-#include "policy/data_parallel.h"
-#include "policy/policy_network.h"
-#include "policy/policy_trainer.h"
+#include "policy/training/data_parallel.h"
+#include "policy/model/policy_network.h"
+#include "policy/training/policy_trainer.h"
 #include "sim/world/splits.h"
 
 namespace {

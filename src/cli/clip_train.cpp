@@ -9,7 +9,7 @@
 #include "cli/command_group.h"
 #include "clip/training/clip_train.h"
 #include "core/error.h"
-#include "core/output_claim.h"
+#include "core/files/output_claim.h"
 #include "core/runtime.h"
 
 namespace {

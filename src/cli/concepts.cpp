@@ -8,7 +8,7 @@
 #include "concepts/chat_client.h"
 #include "concepts/llm_concepts.h"
 #include "core/error.h"
-#include "core/output_claim.h"
+#include "core/files/output_claim.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 
 #include "cli/command.h"
 #include "core/error.h"
-#include "core/file_digest.h"
-#include "core/output_claim.h"
+#include "core/files/file_digest.h"
+#include "core/files/output_claim.h"
 #include "data/dataset_name.h"
 #include "ground/baselines/baselines.h"
 #include "ground/keys_file.h"

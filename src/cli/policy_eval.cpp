@@ -7,7 +7,7 @@
 #include "cli/command.h"
 #include "cli/command_group.h"
 #include "core/error.h"
-#include "core/output_claim.h"
+#include "core/files/output_claim.h"
 #include "core/progress.h"
 #include "core/runtime.h"
 #include "eval/eval_resume.h"

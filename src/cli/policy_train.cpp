@@ -5,10 +5,10 @@
 #include "cli/command.h"
 #include "cli/command_group.h"
 #include "core/error.h"
-#include "core/output_claim.h"
+#include "core/files/output_claim.h"
 #include "core/runtime.h"
-#include "policy/policy_trainer.h"
-#include "policy/training_schedule.h"
+#include "policy/training/policy_trainer.h"
+#include "policy/training/training_schedule.h"
 
 namespace {
 

@@ -15,7 +15,7 @@
 #include "clip/clip_provider.h"
 #include "concepts/concept_spec.h"
 #include "core/error.h"
-#include "core/output_claim.h"
+#include "core/files/output_claim.h"
 #include "core/paths.h"
 #include "data/demo_file.h"
 #include "vlm/provider.h"

@@ -7,7 +7,7 @@
 #include "clip/image/clip_frames.h"
 #include "clip/image/clip_preprocess.h"
 #include "clip/weights/safetensors_file.h"
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/runtime.h"

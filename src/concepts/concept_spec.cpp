@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "core/paths.h"
 
 namespace ig {

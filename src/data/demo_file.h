@@ -6,7 +6,7 @@
 // names the file and the field.
 //
 // libhdf5 here is the serial (not thread-safe) build: every HDF5 call in the
-// project goes through h5_lock() (data/h5_lock.h).
+// project goes through h5_lock() (data/hdf5/h5_lock.h).
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>

@@ -4,11 +4,11 @@
 #include <regex>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "data/demo_file.h"
-#include "data/h5_io.h"
-#include "data/h5_lock.h"
-#include "data/symbol_table_check.h"
+#include "data/hdf5/h5_io.h"
+#include "data/hdf5/h5_lock.h"
+#include "data/hdf5/symbol_table_check.h"
 
 namespace fs = std::filesystem;
 
@@ -72,7 +72,7 @@ void DemoReader::Impl::open_hdf5() {
     const std::string detail = h5::last_error_detail();
     fail(path, "", "not a readable HDF5 file (truncated or never closed?)" + (detail.empty() ? "" : " [" + detail + "]"));
   }
-  // The root group's links are listed next (data/symbol_table_check.h).
+  // The root group's links are listed next (data/hdf5/symbol_table_check.h).
   h5::check_symbol_table(file.get(), path, "/");
 }
 

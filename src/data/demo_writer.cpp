@@ -4,14 +4,14 @@
 #include <mutex>
 #include <set>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
-#include "core/json_file.h"
-#include "core/sha256.h"
+#include "core/files/json_file.h"
+#include "core/files/sha256.h"
 #include "core/version.h"
 #include "data/demo_file.h"
-#include "data/h5_io.h"
-#include "data/h5_lock.h"
+#include "data/hdf5/h5_io.h"
+#include "data/hdf5/h5_lock.h"
 
 namespace fs = std::filesystem;
 

@@ -1,7 +1,7 @@
 #include "eval/policy_results.h"
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 
 namespace ig::eval {
 

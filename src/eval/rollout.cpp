@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "eval/subtasks.h"
-#include "policy/data_parallel.h"
+#include "policy/training/data_parallel.h"
 #include "sim/world/env.h"
 
 namespace ig::eval {

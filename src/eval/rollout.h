@@ -11,14 +11,14 @@
 // the outcome is the same as running it to max_steps.
 // Physics runs on `threads` threads (environments are independent), and so
 // does the forward, its rows split in `threads` chunks
-// (policy/data_parallel.h): results depend on the thread count, not timing.
+// (policy/training/data_parallel.h): results depend on the thread count, not timing.
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "policy/policy_network.h"
+#include "policy/model/policy_network.h"
 #include "sim/world/splits.h"
 
 namespace ig::eval {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 
 namespace ig {
 

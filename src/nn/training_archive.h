@@ -9,7 +9,7 @@
 #include <string>
 #include <torch/torch.h>
 
-#include "core/file_digest.h"
+#include "core/files/file_digest.h"
 
 namespace ig::nn {
 

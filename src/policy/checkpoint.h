@@ -19,7 +19,7 @@
 #include <torch/torch.h>
 
 #include "policy/policy_config.h"
-#include "policy/policy_network.h"
+#include "policy/model/policy_network.h"
 
 namespace ig::policy {
 

@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "core/paths.h"
 
 namespace ig::report {

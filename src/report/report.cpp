@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "concepts/concept_spec.h"
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/version.h"

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
-#include "core/sha256.h"
-#include "data/global_heap_check.h"
-#include "data/h5_lock.h"
+#include "core/files/sha256.h"
+#include "data/hdf5/global_heap_check.h"
+#include "data/hdf5/h5_lock.h"
 
 namespace ig {
 
@@ -272,7 +272,7 @@ Scores read_scores(const std::string& path) {
       if (has_link(f, "image_embeddings")) s.image_embeddings = read_floats(f, "image_embeddings", 3, path);
       if (has_link(f, "text_embeddings")) s.text_embeddings = read_floats(f, "text_embeddings", 3, path);
       // The string attributes' values live in global heap collections; a
-      // corrupt one would make their read spin for ever (data/global_heap_check.h).
+      // corrupt one would make their read spin for ever (data/hdf5/global_heap_check.h).
       h5::check_global_heaps(f.getId(), path, "string attributes");
       s.vlm = read_str_attr(f, "vlm", "", path);
       s.logit_scale = read_num_attr(f, "logit_scale", 100.0, path);

@@ -9,7 +9,7 @@
 #include "../concepts/fake_chat_server.h"
 #include "program_run.h"
 #include "concepts/concept_spec.h"
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;

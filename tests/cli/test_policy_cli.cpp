@@ -13,10 +13,10 @@
 #include <thread>
 
 #include "../policy/policy_test_data.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "eval/policy_results.h"
 #include "policy/checkpoint.h"
-#include "core/output_lock.h"
+#include "core/files/output_lock.h"
 #include "program_run.h"
 
 namespace fs = std::filesystem;

@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "../vlm/toy_demos.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "program_run.h"
 
 namespace fs = std::filesystem;

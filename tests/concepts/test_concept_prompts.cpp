@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "concepts/concept_prompts.h"
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 
 namespace {
 std::string trim_end(std::string s) {

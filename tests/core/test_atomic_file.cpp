@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 
 namespace fs = std::filesystem;
 

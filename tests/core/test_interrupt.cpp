@@ -10,9 +10,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/interrupt.h"
-#include "core/output_claim.h"
+#include "core/files/output_claim.h"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-// Output claims (core/output_claim.h, core/output_lock.h): an output that is
+// Output claims (core/files/output_claim.h, core/files/output_lock.h): an output that is
 // an input is refused, a second writer on one output is refused (also in
 // another process), and a killed holder leaves no stale lock.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "core/output_claim.h"
+#include "core/files/output_claim.h"
 #include "../support/error_of.h"
 
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "core/sha256.h"
+#include "core/files/sha256.h"
 
 // FIPS 180-2 test vectors.
 TEST(Sha256, KnownVectors) {

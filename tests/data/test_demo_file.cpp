@@ -6,12 +6,12 @@
 #include <fstream>
 #include <thread>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "data/demo_file.h"
-#include "data/h5_io.h"
-#include "data/h5_lock.h"
+#include "data/hdf5/h5_io.h"
+#include "data/hdf5/h5_lock.h"
 #include "demo_test_util.h"
 #include "../support/corrupt_global_heap.h"
 #include "../support/corrupt_symbol_table.h"
@@ -327,7 +327,7 @@ TEST(DemoFile, RejectsRealBrokenFiles) {
 }
 
 // The pair id is a variable-length string: a corrupt global heap under it
-// is one line, not libhdf5 spinning for ever (data/global_heap_check.h).
+// is one line, not libhdf5 spinning for ever (data/hdf5/global_heap_check.h).
 TEST(DemoFile, ACorruptGlobalHeapIsAnErrorNotAHang) {
   TempDir dir("gcol");
   write_file(dir / "t.h5", {ig::test::synthetic_episode(0, 5)});
@@ -341,7 +341,7 @@ TEST(DemoFile, ACorruptGlobalHeapIsAnErrorNotAHang) {
 
 // ManiSkill2's files keep their root group's links in a symbol table; an
 // undefined address in it is one line, not libhdf5 reading through a null
-// pointer (data/symbol_table_check.h; the fuzzer's crash was the heap's).
+// pointer (data/hdf5/symbol_table_check.h; the fuzzer's crash was the heap's).
 TEST(DemoFile, AnUndefinedAddressInAnOldStyleGroupIsAnErrorNotACrash) {
   using Part = ig::test::SymbolTablePart;
   const std::vector<std::pair<Part, std::string>> cases = {

@@ -8,11 +8,11 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "data/demo_file.h"
 #include "data/demo_summary.h"
-#include "data/h5_io.h"
-#include "data/h5_lock.h"
+#include "data/hdf5/h5_io.h"
+#include "data/hdf5/h5_lock.h"
 #include "data/obs_layout.h"
 #include "demo_test_util.h"
 #include "../support/error_of.h"

@@ -8,14 +8,14 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "core/progress.h"
 #include "eval/eval_resume.h"
 #include "eval/policy_results.h"
 #include "eval/rollout.h"
 #include "eval/success_table.h"
 #include "policy/checkpoint.h"
-#include "policy/policy_trainer.h"
+#include "policy/training/policy_trainer.h"
 #include "../policy/policy_test_data.h"
 
 namespace fs = std::filesystem;

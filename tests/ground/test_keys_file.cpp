@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "ground/keys_file.h"
 #include "../vlm/toy_demos.h"
 

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "core/file_digest.h"
+#include "core/files/file_digest.h"
 #include "nn/training_archive.h"
 #include "../support/temp_dir.h"
 

@@ -7,9 +7,9 @@
 
 #include <fstream>
 
-#include "policy/cotpc_model.h"
-#include "policy/policy_network.h"
-#include "policy/policy_trainer.h"
+#include "policy/model/cotpc_model.h"
+#include "policy/model/policy_network.h"
+#include "policy/training/policy_trainer.h"
 
 using ig::policy::Cotpc;
 using ig::policy::PolicyConfig;

@@ -8,14 +8,14 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "core/progress.h"
 #include "data/demo_file.h"
 #include "policy/checkpoint.h"
-#include "policy/data_parallel.h"
-#include "policy/policy_trainer.h"
-#include "policy/training_data.h"
-#include "policy/training_schedule.h"
+#include "policy/training/data_parallel.h"
+#include "policy/training/policy_trainer.h"
+#include "policy/training/training_data.h"
+#include "policy/training/training_schedule.h"
 #include "policy_test_data.h"
 #include "../support/temp_dir.h"
 

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "report/data_uri.h"
 #include "sim/rendering/png_file.h"
 

@@ -12,7 +12,7 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "data/demo_file.h"
 #include "data/obs_layout.h"
 #include "sim/recording/maniskill3_peg_draw.h"

@@ -8,7 +8,7 @@
 #include "clip/weights/safetensors_file.h"
 #include "clip/weights/torchscript_archive.h"
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "core/paths.h"
 
 namespace ig::clip {

@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
-#include "core/file_digest.h"
-#include "core/json_file.h"
+#include "core/files/file_digest.h"
+#include "core/files/json_file.h"
 #include "core/paths.h"
 #include "nn/training_archive.h"
 

@@ -8,9 +8,9 @@
 #include <mutex>
 #include <thread>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
-#include "core/output_claim.h"
+#include "core/files/output_claim.h"
 #include "core/progress.h"
 #include "data/demo_file.h"
 #include "sim/experts/expert.h"

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <map>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/files/json_file.h"
 #include "core/paths.h"
 #include "data/demo_file.h"
 

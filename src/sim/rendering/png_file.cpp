@@ -2,7 +2,7 @@
 
 #include <png.h>
 
-#include "core/atomic_file.h"
+#include "core/files/atomic_file.h"
 #include "core/error.h"
 
 namespace ig::sim {

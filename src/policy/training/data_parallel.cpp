@@ -1,0 +1,119 @@
+#include "policy/training/data_parallel.h"
+
+#include <dlfcn.h>
+#include <omp.h>
+
+#include <thread>
+#include <vector>
+
+namespace ig::policy {
+
+namespace {
+
+torch::Tensor chunk_of(const torch::Tensor& t, int64_t begin, int64_t end) {
+  return t.defined() ? t.slice(0, begin, end) : t;
+}
+
+WindowBatch slice(const WindowBatch& b, int64_t begin, int64_t end) {
+  return {chunk_of(b.states, begin, end),    chunk_of(b.actions, begin, end), chunk_of(b.timesteps, begin, end),
+          chunk_of(b.lengths, begin, end),   chunk_of(b.key_states, begin, end),
+          chunk_of(b.key_cutoff, begin, end)};
+}
+
+// OpenBLAS keeps its own thread pool, which ATen's thread setting does not
+// reach; concurrent callers would queue for it. Workers need it at one
+// thread. Found at run time: BLAS is whichever libblas.so.3 the system
+// provides, and only OpenBLAS has these.
+struct BlasThreads {
+  using Set = void (*)(int);
+  using Get = int (*)();
+  Set set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  Get get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  int before = get ? get() : 0;
+  explicit BlasThreads(int n) {
+    if (set) set(n);
+  }
+  ~BlasThreads() {
+    if (set && before > 0) set(before);
+  }
+};
+
+// Runs fn(w, begin, end) for W contiguous chunks of [0, B) on W threads,
+// each with single-threaded OpenMP and BLAS; rethrows a worker's error.
+template <typename F>
+void run_chunks(int64_t B, int W, const F& fn) {
+  std::vector<std::exception_ptr> errors(static_cast<size_t>(W));
+  {
+    BlasThreads one(1);
+    std::vector<std::thread> threads;
+    for (int w = 0; w < W; ++w) {
+      threads.emplace_back([&, w] {
+        try {
+          omp_set_num_threads(1);  // this thread's own OpenMP setting: its ops run inline
+          fn(w, B * w / W, B * (w + 1) / W);
+        } catch (...) {
+          errors[static_cast<size_t>(w)] = std::current_exception();
+        }
+      });
+    }
+    for (auto& t : threads) t.join();
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+int worker_count(int64_t B, int workers) { return static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(workers, B))); }
+
+}  // namespace
+
+torch::Tensor parallel_act(PolicyNetwork& net, const torch::Tensor& states, const torch::Tensor& actions,
+                           const torch::Tensor& timesteps, int workers) {
+  const int64_t B = states.size(0);
+  const int W = worker_count(B, workers);
+  if (W == 1) return net.act(states, actions, timesteps);
+  std::vector<torch::Tensor> parts(static_cast<size_t>(W));
+  run_chunks(B, W, [&](int w, int64_t begin, int64_t end) {
+    parts[static_cast<size_t>(w)] = net.act(states.slice(0, begin, end), chunk_of(actions, begin, end),
+                                            timesteps.slice(0, begin, end));
+  });
+  return torch::cat(parts, 0);
+}
+
+PolicyLosses parallel_gradients(PolicyNetwork& net, const WindowBatch& b, int workers) {
+  const int64_t B = b.states.size(0);
+  const int W = worker_count(B, workers);
+  auto params = net.module().parameters();
+  if (W == 1) {
+    auto l = net.loss(b);
+    for (auto& p : params) p.mutable_grad() = torch::Tensor();
+    l.total.backward();
+    return {l.total.detach(), l.action.detach(), l.key.defined() ? l.key.detach() : l.key};
+  }
+  std::vector<std::vector<torch::Tensor>> grads(static_cast<size_t>(W));
+  std::vector<PolicyLosses> losses(static_cast<size_t>(W));
+  run_chunks(B, W, [&](int w, int64_t begin, int64_t end) {
+    auto l = net.loss(slice(b, begin, end), B);
+    grads[static_cast<size_t>(w)] = torch::autograd::grad({l.total}, params, {}, /*retain_graph=*/false,
+                                                          /*create_graph=*/false, /*allow_unused=*/true);
+    losses[static_cast<size_t>(w)] = {l.total.detach(), l.action.detach(), l.key.defined() ? l.key.detach() : l.key};
+  });
+  torch::NoGradGuard ng;
+  for (size_t i = 0; i < params.size(); ++i) {
+    torch::Tensor g;
+    for (int w = 0; w < W; ++w) {  // chunk order: deterministic
+      const auto& gw = grads[static_cast<size_t>(w)][i];
+      if (!gw.defined()) continue;
+      g = g.defined() ? g + gw : gw.clone();
+    }
+    params[i].mutable_grad() = g.defined() ? g : torch::zeros_like(params[i]);
+  }
+  PolicyLosses total = losses[0];
+  for (int w = 1; w < W; ++w) {
+    total.total = total.total + losses[static_cast<size_t>(w)].total;
+    total.action = total.action + losses[static_cast<size_t>(w)].action;
+    if (total.key.defined()) total.key = total.key + losses[static_cast<size_t>(w)].key;
+  }
+  return total;
+}
+
+}  // namespace ig::policy

@@ -1,0 +1,122 @@
+#include "policy/training/training_data.h"
+
+#include <algorithm>
+#include <map>
+#include <random>
+
+#include "core/error.h"
+#include "core/seeded_random.h"
+#include "data/demo_file.h"
+#include "ground/keys_file.h"
+#include "sim/tasks/episode_faucet.h"
+
+namespace ig::policy {
+
+std::vector<int64_t> choose_demos(int64_t total, int64_t num, uint64_t seed, const std::vector<std::string>& groups) {
+  std::vector<int64_t> all(static_cast<size_t>(total));
+  for (int64_t i = 0; i < total; ++i) all[static_cast<size_t>(i)] = i;
+  if (num >= total) return all;
+  std::mt19937_64 rng(seed);
+  std::map<std::string, std::vector<int64_t>> by_group;
+  for (int64_t i = 0; i < total; ++i) by_group[groups.empty() ? std::string() : groups[static_cast<size_t>(i)]].push_back(i);
+  std::vector<int64_t> chosen;
+  const int64_t G = static_cast<int64_t>(by_group.size());
+  int64_t g = 0;
+  for (auto& [name, members] : by_group) {
+    const int64_t share = num / G + (g++ < num % G ? 1 : 0);
+    seeded_shuffle(members, rng);
+    const auto take = std::min<int64_t>(share, static_cast<int64_t>(members.size()));
+    chosen.insert(chosen.end(), members.begin(), members.begin() + take);
+  }
+  return chosen;
+}
+
+namespace {
+
+// TurnFaucet episodes are balanced over faucet models, by the task's own
+// rule for which model an episode used (sim/tasks/episode_faucet.h).
+std::string faucet_group(const nlohmann::json& episode) {
+  return sim::faucet_model_of_reset(episode.value("reset_kwargs", nlohmann::json::object()),
+                                    episode.value("episode_seed", uint64_t{0}), "demos: episodes[].reset_kwargs")
+      .id;
+}
+
+void check_keys_match(const Keys& keys, const DemoReader& demos, const std::string& keys_path) {
+  const auto& eps = demos.meta().at("episodes");
+  if (keys.N() != demos.size())
+    fail(keys_path, "trajectories", std::to_string(keys.N()) + " trajectories, but " + demos.path() + " holds " +
+                                        std::to_string(demos.size()) + " (keys for other demos?)");
+  for (int64_t i = 0; i < keys.N(); ++i) {
+    const auto& t = keys.trajectories[static_cast<size_t>(i)];
+    const int64_t id = eps[static_cast<size_t>(i)].value("episode_id", int64_t{-1});
+    if (t.episode_id != id)
+      fail(keys_path, "trajectories[" + std::to_string(i) + "].episode_id",
+           std::to_string(t.episode_id) + ", but episode " + std::to_string(i) + " of " + demos.path() + " is " +
+               std::to_string(id) + " (keys for other demos?)");
+    if (t.length != demos.layout(i).length)
+      fail(keys_path, "trajectories[" + std::to_string(i) + "].length",
+           std::to_string(t.length) + ", but episode " + std::to_string(id) + " of " + demos.path() + " has " +
+               std::to_string(demos.layout(i).length) + " actions (keys for other demos?)");
+  }
+}
+
+}  // namespace
+
+TrainingData load_training_data(const std::string& demos_path, const std::string& keys_path, int64_t num_demos,
+                                uint64_t seed) {
+  if (num_demos < 1) fail("--num-demos", "must be >= 1");
+  DemoReader reader(demos_path);
+  if (reader.size() < 1) fail(demos_path, "episodes", "the file holds no episodes");
+  TrainingData d;
+  d.task = reader.task();
+  d.env_id = reader.env_id();
+  d.demos_path = demos_path;
+  d.demos_in_file = reader.size();
+  Keys keys;
+  if (!keys_path.empty()) {
+    keys = read_keys(keys_path);
+    check_keys_match(keys, reader, keys_path);
+    if (!keys.task.empty() && keys.task != d.task)
+      fail(keys_path, "task", "'" + keys.task + "', but " + demos_path + " is " + d.task);
+    d.keys_path = keys_path;
+    d.keys_method = keys.method;
+    d.num_keys = keys.K();
+  }
+  const auto& eps = reader.meta().at("episodes");
+  std::vector<std::string> groups;
+  if (d.task == "TurnFaucet")
+    for (const auto& e : eps) groups.push_back(faucet_group(e));
+  for (int64_t i : choose_demos(reader.size(), num_demos, seed, groups)) {
+    Episode ep = reader.read(i);
+    PolicyDemo p;
+    p.file_index = i;
+    p.episode_id = ep.episode_id;
+    p.episode_seed = ep.episode_seed;
+    p.reset_kwargs = ep.reset_kwargs;
+    if (ep.obs.ndim() != 2 || ep.obs.dim(0) != ep.length() + 1)
+      fail(demos_path, "traj_" + std::to_string(ep.episode_id) + "/obs",
+           "a policy needs a flat state observation [T+1, D] per step");
+    if (ep.length() < 1) fail(demos_path, "traj_" + std::to_string(ep.episode_id) + "/actions", "the episode has no actions");
+    p.obs = std::move(ep.obs);
+    p.actions = std::move(ep.actions);
+    if (!keys_path.empty()) {
+      const auto& tk = keys.trajectories[static_cast<size_t>(i)];
+      const int64_t S = p.obs.dim(1);
+      p.key_states = Array<float>({d.num_keys, S});
+      for (int64_t k = 0; k < d.num_keys; ++k) {
+        const int64_t idx = tk.keys[static_cast<size_t>(k)].index;
+        p.key_indices.push_back(idx);
+        std::copy(p.obs.row(idx), p.obs.row(idx) + S, p.key_states.row(k));
+      }
+    }
+    if (d.demos.empty()) {
+      d.state_dim = p.obs.dim(1);
+      d.action_dim = p.actions.dim(1);
+    }
+    d.max_obs = std::max(d.max_obs, p.obs.dim(0));
+    d.demos.push_back(std::move(p));
+  }
+  return d;
+}
+
+}  // namespace ig::policy
