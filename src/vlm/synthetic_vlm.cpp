@@ -126,6 +126,10 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
     std::mt19937_64 rng(splitmix64(seed) ^ splitmix64(static_cast<uint64_t>(i) + 1));
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     const double width = std::max(p.width_min, p.width_frac * L) * std::exp(p.width_jitter * g01(rng));
+    // The component every concept shares (pixels) is one curve per trajectory.
+    std::vector<double> common;
+    if (p.common > 0)
+      for (int64_t t = 0; t < L; ++t) common.push_back(p.common * bump(t, p.common_centre * (L - 1), p.common_width * L));
     for (int64_t k = 0; k < K; ++k) {
       const double key = static_cast<double>(key_times[i][k]);
       const double shift = p.shift_sd * g01(rng);
@@ -153,7 +157,7 @@ Scores synthetic_scores(const std::vector<Episode>& episodes, const std::vector<
         for (int64_t t = 0; t < L; ++t) {
           double sig = p.key_height * bump(t, key + shift + pshift[j], width);
           if (plateau > 0) sig += plateau * plateau_shape(t, key + shift + pshift[j], plateau_end + pshift[j], width);
-          if (p.common > 0) sig += p.common * bump(t, p.common_centre * (L - 1), p.common_width * L);
+          if (!common.empty()) sig += common[t];
           for (const auto& e : extra) sig += e.height * bump(t, e.centre, width);
           row[t] = static_cast<float>(p.base + gain[j] * p.peak * sig + offset[j] + p.noise_sd * g01(rng));
         }
