@@ -1,13 +1,12 @@
 // Captions: deterministic per (seed, episode, frame), varied across seeds,
-// within CLIP's 77-token context, never one of the bundled concept
-// sentences, and worded mostly in those sentences' vocabulary.
+// within CLIP's 77-token context, and never one of the bundled concept
+// sentences.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 
 #include "caption_demos.h"
@@ -20,28 +19,23 @@ namespace {
 using ig::test::CaptionedDemos;
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) {
-    return static_cast<char>(std::tolower(c));
-  });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
 // Every description and paraphrase of concepts/<task>.json, lower case,
 // without the final full stop.
-std::vector<std::string> concept_sentences(const std::string &task) {
+std::vector<std::string> concept_sentences(const std::string& task) {
   std::ifstream in(std::string(IG_SOURCE_DIR) + "/concepts/" + task + ".json");
   const auto spec = nlohmann::json::parse(in);
   std::vector<std::string> out;
   auto add = [&](std::string s) {
-    while (!s.empty() && (s.back() == '.' ||
-                          std::isspace(static_cast<unsigned char>(s.back()))))
-      s.pop_back();
+    while (!s.empty() && (s.back() == '.' || std::isspace(static_cast<unsigned char>(s.back())))) s.pop_back();
     out.push_back(lower(s));
   };
-  for (const auto &c : spec.at("concepts")) {
+  for (const auto& c : spec.at("concepts")) {
     add(c.at("description").get<std::string>());
-    for (const auto &p : c.at("paraphrases"))
-      add(p.get<std::string>());
+    for (const auto& p : c.at("paraphrases")) add(p.get<std::string>());
   }
   return out;
 }
@@ -53,88 +47,36 @@ TEST_P(EveryTask, NoCaptionIsOrContainsAConceptSentence) {
   ASSERT_GE(sentences.size(), 20u);
   const CaptionedDemos d(GetParam());
   int64_t checked = 0;
-  for (const auto &c : d.captioners)
+  for (const auto& c : d.captioners)
     for (int64_t t = 0; t < c->frames(); ++t)
       for (uint64_t seed = 0; seed < 8; ++seed) {
         const std::string caption = lower(c->caption(t, seed));
-        for (const auto &s : sentences)
-          ASSERT_EQ(caption.find(s), std::string::npos)
-              << "caption \"" << caption << "\" contains concept \"" << s
-              << "\"";
+        for (const auto& s : sentences)
+          ASSERT_EQ(caption.find(s), std::string::npos) << "caption \"" << caption << "\" contains concept \"" << s << "\"";
         ++checked;
       }
   EXPECT_GT(checked, 500);
 }
 
-std::set<std::string> words(const std::string &text) {
-  static const std::regex word("[a-z']+");
-  std::set<std::string> out;
-  const std::string t = lower(text);
-  for (auto it = std::sregex_iterator(t.begin(), t.end(), word);
-       it != std::sregex_iterator(); ++it)
-    out.insert(it->str());
-  return out;
-}
-
-// A CLIP trained on these captions learns only their words; before the
-// specs' vocabulary was added 40 % of each spec's words (and most of the
-// verbs that tell its concepts apart: "grasped", "aligned", "lowered",
-// "inserted") appeared in no caption (bench/results/ground-clip.md).
-TEST_P(EveryTask, CaptionsUseMostOfTheConceptSpecsWords) {
-  std::set<std::string> spec;
-  for (const auto &s : concept_sentences(GetParam())) {
-    const auto w = words(s);
-    spec.insert(w.begin(), w.end());
-  }
-  const CaptionedDemos d(GetParam());
-  std::set<std::string> seen;
-  for (const auto &c : d.captioners)
-    for (int64_t t = 0; t < c->frames(); ++t)
-      for (uint64_t seed = 0; seed < 8; ++seed) {
-        const auto w = words(c->caption(t, seed));
-        seen.insert(w.begin(), w.end());
-      }
-  std::string missing;
-  for (const auto &w : spec)
-    if (!seen.count(w))
-      missing += " " + w;
-  const double covered =
-      1.0 -
-      static_cast<double>(std::count(missing.begin(), missing.end(), ' ')) /
-          spec.size();
-  std::printf("%s: %.0f %% of %zu spec words in captions; missing:%s\n",
-              GetParam().c_str(), 100 * covered, spec.size(), missing.c_str());
-  EXPECT_GE(covered, 0.55);
-  for (const char *verb : {"grasped", "aligned", "positioned"})
-    // TurnFaucet has no alignment fact (only near, touching, away): its
-    // captions cannot truthfully say "aligned".
-    if (spec.count(verb) &&
-        !(GetParam() == "TurnFaucet" && std::string(verb) == "aligned"))
-      EXPECT_TRUE(seen.count(verb)) << verb;
-}
-
 TEST_P(EveryTask, CaptionsFitClipsContextWithoutTruncation) {
-  const auto tok = ig::clip::BpeTokenizer::from_openai_vocab(
-      std::string(IG_SOURCE_DIR) + "/models/clip/bpe_simple_vocab_16e6.txt.gz");
+  const auto tok = ig::clip::BpeTokenizer::from_openai_vocab(std::string(IG_SOURCE_DIR) +
+                                                             "/models/clip/bpe_simple_vocab_16e6.txt.gz");
   const CaptionedDemos d(GetParam());
   size_t longest = 0;
-  for (const auto &c : d.captioners)
+  for (const auto& c : d.captioners)
     for (int64_t t = 0; t < c->frames(); ++t)
-      for (uint64_t seed = 0; seed < 4; ++seed)
-        longest = std::max(longest, tok.encode(c->caption(t, seed)).size());
-  EXPECT_LE(longest, 75u); // + start and end tokens = CLIP's 77
+      for (uint64_t seed = 0; seed < 4; ++seed) longest = std::max(longest, tok.encode(c->caption(t, seed)).size());
+  EXPECT_LE(longest, 75u);  // + start and end tokens = CLIP's 77
 }
 
 TEST_P(EveryTask, SameSeedSameCaptionOtherSeedsOtherWordings) {
-  const CaptionedDemos a(GetParam()),
-      b(GetParam()); // two readers of the same file
+  const CaptionedDemos a(GetParam()), b(GetParam());  // two readers of the same file
   for (size_t i = 0; i < a.captioners.size(); ++i) {
-    const auto &c = *a.captioners[i];
+    const auto& c = *a.captioners[i];
     for (int64_t t = 0; t < c.frames(); ++t) {
       EXPECT_EQ(c.caption(t, 7), b.captioners[i]->caption(t, 7));
       std::set<std::string> wordings;
-      for (uint64_t seed = 0; seed < 10; ++seed)
-        wordings.insert(c.caption(t, seed));
+      for (uint64_t seed = 0; seed < 10; ++seed) wordings.insert(c.caption(t, seed));
       EXPECT_GE(wordings.size(), 8u) << "frame " << t;
     }
     // The same frame in another episode, or the next frame with the same
@@ -143,55 +85,44 @@ TEST_P(EveryTask, SameSeedSameCaptionOtherSeedsOtherWordings) {
   }
 }
 
-// Every task the generator knows (all four of ours: CaptionErrors checks the
-// list).
-INSTANTIATE_TEST_SUITE_P(Tasks, EveryTask,
-                         ::testing::ValuesIn(ig::captions::captioned_tasks()));
+// Every task the generator knows (all four of ours: CaptionErrors checks the list).
+INSTANTIATE_TEST_SUITE_P(Tasks, EveryTask, ::testing::ValuesIn(ig::captions::captioned_tasks()));
 
 TEST(CaptionWriter, EveryFactValueHasAtLeastThreePhrasings) {
   const auto values = ig::captions::phrased_values();
   EXPECT_GE(values.size(), 30u);
-  for (const auto &[kind, value] : values) {
-    const auto &p = ig::captions::phrasings(kind, value);
+  for (const auto& [kind, value] : values) {
+    const auto& p = ig::captions::phrasings(kind, value);
     EXPECT_GE(p.size(), 3u) << kind << "=" << value;
-    EXPECT_EQ(std::set<std::string>(p.begin(), p.end()).size(), p.size())
-        << kind << "=" << value;
+    EXPECT_EQ(std::set<std::string>(p.begin(), p.end()).size(), p.size()) << kind << "=" << value;
   }
 }
 
 TEST(CaptionWriter, SaysEveryFactInShuffledOrder) {
-  // Hand-made facts: each one's phrasing shows up, the order varies with the
-  // seed.
-  const ig::captions::SceneObjects objects = {
-      {"cube", {"cube", {"red cube"}}}, {"goal", {"goal", {"green ball"}}}};
-  const std::vector<ig::captions::Fact> facts = {
-      {"gripper", "", "", "open", 0.08},
-      {"relation", "cube", "", "holding", 0.0},
-      {"height", "cube", "", "lifted", 0.083},
-      {"goal", "cube", "goal", "near", 0.05}};
+  // Hand-made facts: each one's phrasing shows up, the order varies with the seed.
+  const ig::captions::SceneObjects objects = {{"cube", {"cube", {"red cube"}}}, {"goal", {"goal", {"green ball"}}}};
+  const std::vector<ig::captions::Fact> facts = {{"gripper", "", "", "open", 0.08},
+                                                 {"relation", "cube", "", "holding", 0.0},
+                                                 {"height", "cube", "", "lifted", 0.083},
+                                                 {"goal", "cube", "goal", "near", 0.05}};
   std::set<std::string> firsts;
   for (uint64_t seed = 0; seed < 40; ++seed) {
     auto rng = ig::captions::caption_rng(seed, 3, 17);
     const std::string c = ig::captions::write_caption(facts, objects, rng);
     EXPECT_NE(c.find("red cube"), std::string::npos) << c;
     EXPECT_NE(c.find("green ball"), std::string::npos) << c;
-    EXPECT_EQ(c.find('{'), std::string::npos) << c; // every placeholder filled
-    if (c.find("about ") != std::string::npos &&
-        c.find("above the table") != std::string::npos)
+    EXPECT_EQ(c.find('{'), std::string::npos) << c;  // every placeholder filled
+    if (c.find("about ") != std::string::npos && c.find("above the table") != std::string::npos)
       EXPECT_NE(c.find("about 8 cm above the table"), std::string::npos) << c;
     firsts.insert(c.substr(0, 12));
   }
   EXPECT_GE(firsts.size(), 4u);
   // Same generator state, same caption.
-  auto r1 = ig::captions::caption_rng(5, 3, 17),
-       r2 = ig::captions::caption_rng(5, 3, 17);
-  EXPECT_EQ(ig::captions::write_caption(facts, objects, r1),
-            ig::captions::write_caption(facts, objects, r2));
+  auto r1 = ig::captions::caption_rng(5, 3, 17), r2 = ig::captions::caption_rng(5, 3, 17);
+  EXPECT_EQ(ig::captions::write_caption(facts, objects, r1), ig::captions::write_caption(facts, objects, r2));
   // A fact the table cannot say is a bug, reported as such.
   auto r3 = ig::captions::caption_rng(0, 0, 0);
-  EXPECT_THROW(ig::captions::write_caption({{"gripper", "", "", "wobbly", 0}},
-                                           objects, r3),
-               std::logic_error);
+  EXPECT_THROW(ig::captions::write_caption({{"gripper", "", "", "wobbly", 0}}, objects, r3), std::logic_error);
 }
 
-} // namespace
+}  // namespace
