@@ -8,7 +8,8 @@
 # evaluated right after it is trained, so a stopped run leaves usable rows.
 # Usage: scripts/policy_tables.sh PROGRAM OUT_DIR
 #   env: TASKS ("PickCube StackCube"), SEEDS ("0 1 2"), SCHEDULE (cpu), NUM (500),
-#        SOURCES (keys for CoTPC), ARCHS ("bc dt"), PRESET (medium),
+#        SOURCES (keys for CoTPC; all-states: every state a key state, about
+#        2-3x a transformer's cost), ARCHS ("bc dt"), PRESET (medium),
 #        EPISODES (per split; default the split's size in the paper's protocol),
 #        CURVE (models, e.g. "dt cotpc_infoground": every checkpoint of these is
 #        also evaluated on the seen split, for the learning curve)
@@ -60,6 +61,7 @@ for task in $tasks; do
   [ -f "$d/scores.h5" ] || "$ig" score --vlm synthetic --preset "$preset" --seed 0 --demos "$demos" \
     --concepts "$concepts" --out "$d/scores.h5"
   for src in $sources; do
+    [ "$src" = all-states ] && continue  # not a file: every state is a key state (policy train --keys all-states)
     [ -f "$d/keys_$src.json" ] || "$ig" ground --demos "$demos" --concepts "$concepts" --scores "$d/scores.h5" \
       --method "$src" --seed 0 --out "$d/keys_$src.json"
   done
@@ -73,7 +75,9 @@ for task in $tasks; do
     done
     for src in $sources; do
       m="$d/policy/cotpc_${src}_s$seed"
-      "$ig" policy train --demos "$demos" --keys "$d/keys_$src.json" --arch cotpc --schedule "$schedule" \
+      keys="$d/keys_$src.json"
+      [ "$src" = all-states ] && keys=all-states
+      "$ig" policy train --demos "$demos" --keys "$keys" --arch cotpc --schedule "$schedule" \
         --seed "$seed" --out "$m"
       evaluate "$m" "cotpc_${src}_s$seed"
     done

@@ -8,6 +8,7 @@
 #include "core/files/output_claim.h"
 #include "core/runtime.h"
 #include "policy/training/policy_trainer.h"
+#include "policy/training/training_data.h"
 #include "policy/training/training_schedule.h"
 
 namespace {
@@ -40,7 +41,8 @@ void run(TrainArgs a, const CLI::App& sub) {
   // One writer per model directory: a second `policy train` on the same
   // --out would interleave checkpoints. Claimed (.DIR.lock beside it) before
   // the data load; inputs are never the output.
-  const ig::OutputClaim claim({{"--out", a.out}}, {{"--demos", a.demos}, {"--keys", a.keys}},
+  const bool all_states = a.keys == ig::policy::kAllStates;
+  const ig::OutputClaim claim({{"--out", a.out}}, {{"--demos", a.demos}, {"--keys", all_states ? "" : a.keys}},
                               ig::OutputKind::directory);
   const auto data = ig::policy::load_training_data(a.demos, c.uses_keys() ? a.keys : "", a.opt.num_demos, a.opt.seed);
   const auto r = ig::policy::train_policy(data, a.opt);
@@ -64,7 +66,9 @@ void setup(CLI::App& app) {
   auto& c = a->opt.config;
   auto* sub = group->add_subcommand("train", "Train a CoTPC, DT or BC policy on demonstrations (and keys)");
   sub->add_option("--demos", a->demos, "demonstrations (.h5)")->required();
-  sub->add_option("--keys", a->keys, "key states (keys.json of any grounding method); needed by cotpc");
+  sub->add_option("--keys", a->keys,
+                  "key states (keys.json of any grounding method), or all-states (every state a key state, "
+                  "the paper's All States); needed by cotpc");
   sub->add_option("--arch", c.arch, "cotpc, dt or bc")->capture_default_str();
   sub->add_option("--out", a->out, "model directory (checkpoints; an existing run there is resumed)")->required();
   std::string known;

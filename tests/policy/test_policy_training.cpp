@@ -113,6 +113,45 @@ TEST_F(PolicyTraining, KeyStatesAreTheObservationsAtTheKeys) {
   EXPECT_EQ(load_training_data(data.demos, data.keys, 3, 0).demos.size(), 3u);
 }
 
+TEST_F(PolicyTraining, AllStatesMakesEveryStateAKeyState) {
+  const auto d = load_training_data(data.demos, kAllStates, 500, 0);
+  EXPECT_EQ(d.keys_method, "all-states");
+  ASSERT_EQ(d.demos.size(), 6u);
+  // K is the longest trajectory's obs count; a shorter one repeats its final state.
+  int64_t longest = 0;
+  for (const auto& p : d.demos) longest = std::max(longest, p.obs.dim(0));
+  EXPECT_EQ(d.num_keys, longest);
+  bool some_shorter = false;
+  for (const auto& p : d.demos) {
+    const int64_t last = p.obs.dim(0) - 1;
+    some_shorter = some_shorter || last + 1 < longest;
+    ASSERT_EQ(p.key_states.dim(0), longest);
+    for (int64_t k = 0; k < longest; ++k) {
+      EXPECT_EQ(p.key_indices[static_cast<size_t>(k)], std::min(k, last));
+      for (int64_t s = 0; s < 51; ++s) ASSERT_EQ(p.key_states.at(k, s), p.obs.at(std::min(k, last), s)) << k;
+    }
+  }
+  EXPECT_TRUE(some_shorter) << "the test demos should differ in length";
+  // A CoTPC on them has one key-state token per state and learns.
+  PolicyConfig c = complete_config(small("cotpc"), d);
+  EXPECT_EQ(c.num_keys, longest);
+  torch::manual_seed(0);
+  PolicyNetwork net(c);
+  auto opt = make_optimizer(net, c);
+  WindowSampler sampler(d, c.context, 0);
+  const auto batch = net.sample(sampler);
+  double first = 0, last = 0;
+  for (int i = 0; i < 60; ++i) {
+    const auto l = net.loss(batch);
+    if (i == 0) first = l.total.item<double>();
+    last = l.total.item<double>();
+    opt->zero_grad();
+    l.total.backward();
+    opt->step();
+  }
+  EXPECT_LT(last, 0.5 * first) << first << " -> " << last;
+}
+
 TEST_F(PolicyTraining, KeysForOtherDemosAreAnError) {
   Scratch s("keys_other");
   auto j = ig::read_json(data.keys);

@@ -10,7 +10,8 @@
 //   manual-rules    CoTPC rules from the flags (method.md §4)
 //   oracle          the ground truth: the concept spec's events (what
 //                   ground-eval compares against), for policies on perfect keys
-// ("all-states" is a policy-side baseline with no K key states: skipped.)
+// ("all-states" is a policy-side baseline with no K key states: `policy train
+// --keys all-states`, policy/training/training_data.h.)
 // The KSL-Net "Only-VLM" ablation lives with KSL-Net (ground/).
 #include <optional>
 #include <string>

@@ -73,7 +73,11 @@ TrainingData load_training_data(const std::string& demos_path, const std::string
   d.demos_path = demos_path;
   d.demos_in_file = reader.size();
   Keys keys;
-  if (!keys_path.empty()) {
+  const bool all_states = keys_path == kAllStates;
+  if (all_states) {
+    d.keys_path = keys_path;
+    d.keys_method = kAllStates;
+  } else if (!keys_path.empty()) {
     keys = read_keys(keys_path);
     check_keys_match(keys, reader, keys_path);
     if (!keys.task.empty() && keys.task != d.task)
@@ -99,7 +103,7 @@ TrainingData load_training_data(const std::string& demos_path, const std::string
     if (ep.length() < 1) fail(demos_path, "traj_" + std::to_string(ep.episode_id) + "/actions", "the episode has no actions");
     p.obs = std::move(ep.obs);
     p.actions = std::move(ep.actions);
-    if (!keys_path.empty()) {
+    if (!keys_path.empty() && !all_states) {
       const auto& tk = keys.trajectories[static_cast<size_t>(i)];
       const int64_t S = p.obs.dim(1);
       p.key_states = Array<float>({d.num_keys, S});
@@ -115,6 +119,19 @@ TrainingData load_training_data(const std::string& demos_path, const std::string
     }
     d.max_obs = std::max(d.max_obs, p.obs.dim(0));
     d.demos.push_back(std::move(p));
+  }
+  if (all_states) {
+    d.num_keys = d.max_obs;
+    const int64_t S = d.state_dim;
+    for (auto& p : d.demos) {
+      const int64_t last = p.obs.dim(0) - 1;
+      p.key_states = Array<float>({d.num_keys, S});
+      for (int64_t k = 0; k < d.num_keys; ++k) {
+        const int64_t idx = std::min(k, last);
+        p.key_indices.push_back(idx);
+        std::copy(p.obs.row(idx), p.obs.row(idx) + S, p.key_states.row(k));
+      }
+    }
   }
   return d;
 }

@@ -3,7 +3,11 @@
 // default, as the reference) and, for CoTPC, the key states of each: the
 // observations at the indices a keys file (any grounding method's
 // keys.json) names. A keys file that does not describe these demos (another
-// trajectory count, episode ids or lengths) is an ig::Error.
+// trajectory count, episode ids or lengths) is an ig::Error. Instead of a
+// file, kAllStates makes every state a key state (the paper's "All States",
+// Table 3): K is the longest chosen trajectory's T+1, and key k of a
+// trajectory is obs[min(k, T)], so a shorter one repeats its final state,
+// as the reference's keys repeat the last obs when a flag never fires.
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,6 +16,9 @@
 #include "data/array.h"
 
 namespace ig::policy {
+
+// The --keys value that selects every state as a key state, not a file.
+inline constexpr const char* kAllStates = "all-states";
 
 struct PolicyDemo {
   int64_t file_index = 0;  // position in the demo file
@@ -41,8 +48,9 @@ struct TrainingData {
 std::vector<int64_t> choose_demos(int64_t total, int64_t num, uint64_t seed, const std::vector<std::string>& groups);
 
 // Loads the demo file, chooses num_demos of it with `seed`, and, if
-// keys_path is non-empty, reads the keys, checks them against the whole
-// demo file and gathers the key states. Errors name the file and field.
+// keys_path is non-empty, reads the keys (or, for kAllStates, takes every
+// state), checks them against the whole demo file and gathers the key
+// states. Errors name the file and field.
 TrainingData load_training_data(const std::string& demos_path, const std::string& keys_path, int64_t num_demos,
                                 uint64_t seed);
 
