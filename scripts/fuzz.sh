@@ -79,7 +79,7 @@ printf '%s' 'Ünïcödé — 日本語のテキスト 🤖 &amp; <b>html</b>  sp
 HARNESSES=("$@")
 [ ${#HARNESSES[@]} -gt 0 ] || HARNESSES=(fuzz_demo_h5 fuzz_scores fuzz_concept_spec fuzz_keys fuzz_llm_reply fuzz_png
                                          fuzz_bpe fuzz_hf_config fuzz_safetensors fuzz_torchscript)
-REPORT=$BUILD/fuzz-report.md
+REPORT=${FUZZ_REPORT:-$BUILD/fuzz-report.md}  # FUZZ_REPORT: two runs side by side, each with its own report
 echo "| harness | seconds | executions | exec/s | coverage (edges) | features | corpus | findings |" > "$REPORT"
 echo "|---|---|---|---|---|---|---|---|" >> "$REPORT"
 status=0

@@ -1,8 +1,8 @@
 #include "data/hdf5/global_heap_check.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <vector>
 
 #include "core/error.h"
@@ -38,49 +38,32 @@ std::string walk(const std::vector<unsigned char>& c, size_t length_bytes, uint6
 void check_global_heaps(hid_t file, const std::string& path, const std::string& field) {
   const size_t length_bytes = format_sizes(file).length;
   if (length_bytes < 1 || length_bytes > 8) return;  // libhdf5 refuses such a file itself
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return;  // libhdf5 has it open; its own read reports the error
-  in.seekg(0, std::ios::end);
-  const uint64_t file_size = static_cast<uint64_t>(in.tellg());
+  FileBytes bytes(path);
+  if (!bytes.ok()) return;  // libhdf5 has it open; its own read reports the error
   // Every "GCOL" in the file, read in blocks overlapping by 3 bytes: the
   // collections' addresses are only known from the values that point at
   // them, so each candidate is walked (bytes that merely look like one, in
-  // a dataset, would have to walk wrong too to be refused).
-  constexpr size_t kBlock = 1 << 20;
-  std::vector<char> block(kBlock);
+  // a dataset, would have to walk wrong too to be refused). A signature
+  // across a boundary is found once: none fits in the 3 bytes carried over.
+  constexpr uint64_t kBlock = 1 << 20, kOverlap = 3;
+  std::vector<unsigned char> block;
   std::vector<uint64_t> found;
-  uint64_t start = 0;  // the file offset of block[0]
-  size_t kept = 0;     // bytes carried over from the previous block
-  in.seekg(0);
-  while (true) {
-    in.read(block.data() + kept, static_cast<std::streamsize>(kBlock - kept));
-    const size_t got = kept + static_cast<size_t>(in.gcount());
-    const char* b = block.data();
+  for (uint64_t start = 0; start < bytes.size(); start += kBlock - kOverlap) {
+    if (!bytes.read(start, std::min(kBlock, bytes.size() - start), &block)) return;
+    const char* b = reinterpret_cast<const char*>(block.data());
+    const size_t got = block.size();
     for (const char* s = b; got >= 4 && (s = static_cast<const char*>(memmem(s, got - (s - b), "GCOL", 4))); ++s)
       found.push_back(start + static_cast<uint64_t>(s - b));
-    if (got < kBlock) break;  // the end of the file
-    kept = 3;  // a signature across the boundary (none fits in 3 bytes, so none is found twice)
-    std::memmove(block.data(), b + got - kept, kept);
-    start += got - kept;
+    if (start + got >= bytes.size()) break;
   }
-  in.clear();
   const uint64_t header = 8 + length_bytes;
+  std::vector<unsigned char> h, c;
   for (const uint64_t at : found) {
-    std::vector<unsigned char> h(header);
-    in.seekg(static_cast<std::streamoff>(at));
-    if (!in.read(reinterpret_cast<char*>(h.data()), static_cast<std::streamsize>(header))) {
-      in.clear();
-      continue;
-    }
+    if (!bytes.read(at, header, &h)) continue;
     if (h[4] != 1) continue;  // not version 1: libhdf5 refuses it with an error
     const uint64_t size = decode(&h[8], length_bytes);
-    if (size < header || size > file_size - at) continue;  // libhdf5 fails to read it: an error, not a hang
-    std::vector<unsigned char> c(size);
-    in.seekg(static_cast<std::streamoff>(at));
-    if (!in.read(reinterpret_cast<char*>(c.data()), static_cast<std::streamsize>(size))) {
-      in.clear();
-      continue;
-    }
+    // Past the end, libhdf5 fails to read it: an error, not a hang.
+    if (size < header || !bytes.read(at, size, &c)) continue;
     uint64_t object = 0;
     const std::string why = walk(c, length_bytes, &object);
     if (!why.empty())

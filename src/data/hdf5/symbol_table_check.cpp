@@ -1,5 +1,6 @@
 #include "data/hdf5/symbol_table_check.h"
 
+#include <algorithm>
 #include <set>
 #include <vector>
 
@@ -85,13 +86,19 @@ class Walker {
     return false;
   }
 
+  // n bytes at `at` into buf_ if they start with the 4-byte signature and
+  // version (or type) 0, the two structures this walk reads.
+  bool read_structure(uint64_t at, uint64_t n, const char* signature) {
+    return bytes_.read(at, n, &buf_) && buf_.size() >= 5 && std::equal(buf_.begin(), buf_.begin() + 4, signature) &&
+           buf_[4] == 0;
+  }
+
   // A local heap's prefix: "HEAP", version 0, 3 reserved bytes, the data
   // segment's size (length), the free list's offset (length), the data
   // segment's address.
   void check_heap(uint64_t at) {
     const uint64_t prefix = 8 + 2 * sizes_.length + sizes_.address;
-    if (!bytes_.read(at, prefix, &buf_) || std::string(buf_.begin(), buf_.begin() + 4) != "HEAP" || buf_[4] != 0)
-      return;  // libhdf5 refuses it with an error
+    if (!read_structure(at, prefix, "HEAP")) return;  // libhdf5 refuses it with an error
     const uint64_t data_size = decode(&buf_[8], sizes_.length), data = address(&buf_[8 + 2 * sizes_.length]);
     if (data_size == 0) return;
     if (undefined(data)) corrupt("the local heap at byte " + std::to_string(at), "data segment");
@@ -116,8 +123,7 @@ class Walker {
       todo.pop_back();
       if (!seen.insert(at).second) continue;
       const uint64_t head = 8 + 2 * sizes_.address;
-      if (!bytes_.read(at, head, &buf_) || std::string(buf_.begin(), buf_.begin() + 4) != "TREE" || buf_[4] != 0)
-        continue;
+      if (!read_structure(at, head, "TREE")) continue;
       const int level = buf_[5];
       const uint64_t entries = decode(&buf_[6], 2);
       const uint64_t step = sizes_.length + sizes_.address;
