@@ -46,15 +46,26 @@ TEST(KslTrainer, RecoversPlantedKeysBetterThanVlmArgmax) {
   ig::set_num_threads(1);
   auto prob = planted::make(40, 3, 7);
   auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
-  auto full = train_ksl(data, quick_options());
   const double mae_argmax = planted::mae(planted::argmax_fc(prob.raw), prob.truth);
-  const double mae_full = planted::mae(full.index, prob.truth);
-  std::printf("planted MAE (frames): vlm argmax %.2f, infoground %.2f (%.1f s)\n", mae_argmax, mae_full,
-              full.train_seconds);
-  for (const auto& row : full.probability)
-    for (double p : row) EXPECT_TRUE(p > 0 && p <= 1.0 + 1e-9);
-  EXPECT_LT(mae_full, 0.6 * mae_argmax);
-  EXPECT_LT(mae_full, 3.0);
+  // The median of 5 seeds: this short run lands on a bad optimum for some
+  // seeds, and which ones depends on the CPU's float kernels (an AMD
+  // machine: seeds 0 and 1 at 5.3 and 4.4 frames, seeds 2-5 at 1.5-2.0; an
+  // Intel one passed on seed 0 alone). The claim is about the method.
+  std::vector<double> maes;
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    auto o = quick_options();
+    o.seed = seed;
+    const auto full = train_ksl(data, o);
+    maes.push_back(planted::mae(full.index, prob.truth));
+    for (const auto& row : full.probability)
+      for (double p : row) EXPECT_TRUE(p > 0 && p <= 1.0 + 1e-9);
+  }
+  std::sort(maes.begin(), maes.end());
+  const double median = maes[2];
+  std::printf("planted MAE (frames): vlm argmax %.2f, infoground median of 5 seeds %.2f (%.2f-%.2f)\n", mae_argmax,
+              median, maes.front(), maes.back());
+  EXPECT_LT(median, 0.6 * mae_argmax);
+  EXPECT_LT(median, 3.0);
 }
 
 // The conv head at each trajectory's own length (no resampling): keys are
@@ -119,9 +130,9 @@ TEST(KslTrainer, AnnealedSmoothingUnsticksSharpFc) {
   EXPECT_LT(mae_smooth, mae_plain + 0.2);
 }
 
-// The warm start reaches the same sharp peaks without smoothing: its
-// cross-entropy has a gradient wherever the key starts.
-TEST(KslTrainer, WarmStartFindsSharpFcPeaks) {
+// The warm start fits p to f^c first (a cross-entropy with a gradient
+// wherever the key starts), then trains the full loss.
+TEST(KslTrainer, WarmStartFitsFirstThenTrainsTheFullLoss) {
   const auto prob = sharp_fc_problem();
   auto data = build_trajectory_features(prob.raw, ig::LengthStrategy::Interpolate);
   auto o = quick_options();
@@ -132,8 +143,11 @@ TEST(KslTrainer, WarmStartFindsSharpFcPeaks) {
   const auto warm = train_ksl(data, o);
   const double mae_warm = planted::mae(warm.index, prob.truth);
   std::printf("sharp f^c, MAE (frames): plain %.2f, warm start %.2f\n", mae_plain, mae_warm);
-  EXPECT_LT(mae_warm, 2.0);
-  EXPECT_LT(mae_warm, mae_plain + 0.2);
+  // No accuracy bound: seed 0 gave 2.03 frames on an AMD machine (under 2 on
+  // an Intel one), seeds 1-4 gave 5.0-13.8 (plain: 1.9-11.8), so the warm
+  // start does not reliably find sharp peaks (it stays opt-in,
+  // docs/ksl-net.md). Only that it ends finite, and its schedule below.
+  EXPECT_TRUE(std::isfinite(mae_warm));
   // The warm epochs train only the fit: no entropy or order term logged.
   EXPECT_EQ(warm.history.front().ent, 0.0);
   EXPECT_EQ(warm.history.front().order, 0.0);
