@@ -56,6 +56,21 @@ void expect_same_weights(PolicyNetwork& a, PolicyNetwork& b) {
   for (const auto& p : pa) EXPECT_TRUE(torch::equal(p.value(), pb[p.key()])) << p.key();
 }
 
+// The loss on `batch` before the first and after the last of `steps` optimiser steps.
+std::pair<double, double> first_and_last_loss(PolicyNetwork& net, torch::optim::Optimizer& opt,
+                                              const WindowBatch& batch, int steps) {
+  double first = 0, last = 0;
+  for (int i = 0; i < steps; ++i) {
+    const auto l = net.loss(batch);
+    if (i == 0) first = l.total.item<double>();
+    last = l.total.item<double>();
+    opt.zero_grad();
+    l.total.backward();
+    opt.step();
+  }
+  return {first, last};
+}
+
 class PolicyTraining : public ::testing::Test {
  protected:
   void SetUp() override { ig::Progress::set_quiet(true); }
@@ -139,16 +154,7 @@ TEST_F(PolicyTraining, AllStatesMakesEveryStateAKeyState) {
   PolicyNetwork net(c);
   auto opt = make_optimizer(net, c);
   WindowSampler sampler(d, c.context, 0);
-  const auto batch = net.sample(sampler);
-  double first = 0, last = 0;
-  for (int i = 0; i < 60; ++i) {
-    const auto l = net.loss(batch);
-    if (i == 0) first = l.total.item<double>();
-    last = l.total.item<double>();
-    opt->zero_grad();
-    l.total.backward();
-    opt->step();
-  }
+  const auto [first, last] = first_and_last_loss(net, *opt, net.sample(sampler), 60);
   EXPECT_LT(last, 0.5 * first) << first << " -> " << last;
 }
 
@@ -214,17 +220,8 @@ TEST_F(PolicyTraining, OverfitsOneBatch) {
     PolicyNetwork net(c);
     auto opt = make_optimizer(net, c);
     WindowSampler s(d, c.context, 0);
-    const auto batch = net.sample(s);
-    double first = 0, last = 0;
     const int steps = arch == "bc" ? 600 : 150;  // the small MLP learns slower per step (and steps in microseconds)
-    for (int i = 0; i < steps; ++i) {
-      const auto l = net.loss(batch);
-      if (i == 0) first = l.total.item<double>();
-      last = l.total.item<double>();
-      opt->zero_grad();
-      l.total.backward();
-      opt->step();
-    }
+    const auto [first, last] = first_and_last_loss(net, *opt, net.sample(s), steps);
     EXPECT_LT(last, 0.1 * first) << arch << ": " << first << " -> " << last;
   }
 }

@@ -60,6 +60,15 @@ void check_keys_match(const Keys& keys, const DemoReader& demos, const std::stri
   }
 }
 
+// The key states of p: its obs rows at `indices`, in order.
+void gather_key_states(PolicyDemo& p, const std::vector<int64_t>& indices) {
+  const int64_t S = p.obs.dim(1);
+  p.key_indices = indices;
+  p.key_states = Array<float>({static_cast<int64_t>(indices.size()), S});
+  for (size_t k = 0; k < indices.size(); ++k)
+    std::copy(p.obs.row(indices[k]), p.obs.row(indices[k]) + S, p.key_states.row(static_cast<int64_t>(k)));
+}
+
 }  // namespace
 
 TrainingData load_training_data(const std::string& demos_path, const std::string& keys_path, int64_t num_demos,
@@ -104,14 +113,9 @@ TrainingData load_training_data(const std::string& demos_path, const std::string
     p.obs = std::move(ep.obs);
     p.actions = std::move(ep.actions);
     if (!keys_path.empty() && !all_states) {
-      const auto& tk = keys.trajectories[static_cast<size_t>(i)];
-      const int64_t S = p.obs.dim(1);
-      p.key_states = Array<float>({d.num_keys, S});
-      for (int64_t k = 0; k < d.num_keys; ++k) {
-        const int64_t idx = tk.keys[static_cast<size_t>(k)].index;
-        p.key_indices.push_back(idx);
-        std::copy(p.obs.row(idx), p.obs.row(idx) + S, p.key_states.row(k));
-      }
+      std::vector<int64_t> indices;
+      for (const auto& key : keys.trajectories[static_cast<size_t>(i)].keys) indices.push_back(key.index);
+      gather_key_states(p, indices);
     }
     if (d.demos.empty()) {
       d.state_dim = p.obs.dim(1);
@@ -122,15 +126,10 @@ TrainingData load_training_data(const std::string& demos_path, const std::string
   }
   if (all_states) {
     d.num_keys = d.max_obs;
-    const int64_t S = d.state_dim;
     for (auto& p : d.demos) {
-      const int64_t last = p.obs.dim(0) - 1;
-      p.key_states = Array<float>({d.num_keys, S});
-      for (int64_t k = 0; k < d.num_keys; ++k) {
-        const int64_t idx = std::min(k, last);
-        p.key_indices.push_back(idx);
-        std::copy(p.obs.row(idx), p.obs.row(idx) + S, p.key_states.row(k));
-      }
+      std::vector<int64_t> indices;
+      for (int64_t k = 0; k < d.num_keys; ++k) indices.push_back(std::min(k, p.obs.dim(0) - 1));
+      gather_key_states(p, indices);
     }
   }
   return d;
