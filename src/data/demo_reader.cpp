@@ -8,6 +8,7 @@
 #include "data/demo_file.h"
 #include "data/hdf5/h5_io.h"
 #include "data/hdf5/h5_lock.h"
+#include "data/hdf5/object_header_check.h"
 #include "data/hdf5/symbol_table_check.h"
 
 namespace fs = std::filesystem;
@@ -67,6 +68,7 @@ void DemoReader::Impl::open_hdf5() {
     const std::string detail = h5::last_error_detail();
     fail(path, "", "not a readable HDF5 file (truncated or never closed?)" + (detail.empty() ? "" : " [" + detail + "]"));
   }
+  h5::check_root_object_header(path);  // libhdf5 reads it while opening (data/hdf5/object_header_check.h)
   file = h5::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!file.valid()) {
     const std::string detail = h5::last_error_detail();

@@ -9,7 +9,9 @@
 #include "core/error.h"
 #include "core/files/sha256.h"
 #include "data/hdf5/global_heap_check.h"
+#include "data/hdf5/h5_io.h"
 #include "data/hdf5/h5_lock.h"
+#include "data/hdf5/object_header_check.h"
 
 namespace ig {
 
@@ -49,8 +51,10 @@ std::vector<int64_t> dataset_dims(const H5::DataSet& ds, const std::string& name
 }
 
 Array<float> read_floats(const H5::H5File& f, const std::string& name, int rank, const std::string& where) {
+  h5::check_child_object_header(f.getId(), name);
   const H5::DataSet ds = f.openDataSet(name);
   if (ds.getTypeClass() != H5T_FLOAT) fail(where, name, "expected a float dataset");
+  h5::check_value_size(ds.getId(), where, name);
   Array<float> a(dataset_dims(ds, name, where));
   if (a.ndim() != rank)
     fail(where, name, "expected " + std::to_string(rank) + " dimensions, found shape " + dims_str(a.shape));
@@ -59,8 +63,10 @@ Array<float> read_floats(const H5::H5File& f, const std::string& name, int rank,
 }
 
 std::vector<int32_t> read_ints(const H5::H5File& f, const std::string& name, const std::string& where) {
+  h5::check_child_object_header(f.getId(), name);
   const H5::DataSet ds = f.openDataSet(name);
   if (ds.getTypeClass() != H5T_INTEGER) fail(where, name, "expected an integer dataset");
+  h5::check_value_size(ds.getId(), where, name);
   const auto d = dataset_dims(ds, name, where);
   if (d.size() != 1) fail(where, name, "expected 1 dimension, found shape " + dims_str(d));
   std::vector<int32_t> v(d[0]);
@@ -123,6 +129,7 @@ double read_num_attr(const H5::H5File& f, const std::string& name, double fallba
 H5::H5File open_h5(const std::string& path) {
   H5::Exception::dontPrint();
   if (H5Fis_hdf5(path.c_str()) <= 0) fail(path, "", "not a readable HDF5 file");
+  h5::check_root_object_header(path);  // libhdf5 reads it while opening (data/hdf5/object_header_check.h)
   return H5::H5File(path, H5F_ACC_RDONLY);
 }
 

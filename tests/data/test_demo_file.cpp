@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <thread>
 
@@ -14,6 +15,7 @@
 #include "data/hdf5/h5_lock.h"
 #include "demo_test_util.h"
 #include "../support/corrupt_global_heap.h"
+#include "../support/corrupt_object_header.h"
 #include "../support/corrupt_symbol_table.h"
 #include "../support/error_of.h"
 
@@ -365,6 +367,42 @@ TEST(DemoFile, AnUndefinedAddressInAnOldStyleGroupIsAnErrorNotACrash) {
   }
   // The untouched file's root passes the check and reads.
   EXPECT_GT(ig::DemoReader(kReal).size(), 0);
+}
+
+// libhdf5 allocates an object header's chunk before reading it: a corrupt
+// size is one line before it asks for 4 GiB, at the root (read while the
+// file opens) and at a trajectory group (data/hdf5/object_header_check.h;
+// the fuzzer's out-of-memory input was the root's continuation).
+TEST(DemoFile, AnObjectHeaderChunkPastTheEndIsAnErrorBeforeItIsAllocated) {
+  using Part = ig::test::HeaderPart;
+  const uint64_t file_size = fs::file_size(kReal);
+  // the root's header is version 1 in ManiSkill2's file, traj_0's version 2
+  for (const Part part : {Part::kFirstChunkSize, Part::kContinuationLength, Part::kV2SizeWidth}) {
+    TempDir dir("ohdr");
+    fs::copy_file(kReal, dir / "t.h5");
+    fs::permissions(dir / "t.h5", fs::perms::owner_write, fs::perm_options::add);
+    int64_t header = ig::test::root_object_header(dir / "t.h5");
+    std::string field = "/";
+    if (part == Part::kV2SizeWidth) {
+      field = "traj_0";
+      ASSERT_EQ(std::system(("/usr/bin/python3 -c \"import h5py; f = h5py.File('" + (dir / "t.h5") +
+                             "', 'r'); print(h5py.h5o.get_info(f['traj_0'].id).addr)\" > " + (dir / "addr"))
+                                .c_str()),
+                0);
+      std::ifstream(dir / "addr") >> header;
+    }
+    ASSERT_GT(header, 0);
+    uint64_t size = 0;
+    const int64_t chunk = ig::test::corrupt_object_header(dir / "t.h5", header, part, &size);
+    ASSERT_GE(chunk, 0) << static_cast<int>(part);
+    ASSERT_GT(size, file_size);
+    const std::string msg = error_of([&] { ig::DemoReader r(dir / "t.h5"); });
+    EXPECT_TRUE(has(msg, dir / "t.h5: " + field + ": corrupt object header at byte " + std::to_string(header) +
+                             ": a chunk of " + std::to_string(size) + " bytes at byte " + std::to_string(chunk) +
+                             " runs past the end of the file (" + std::to_string(file_size) + " bytes)"))
+        << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
 }
 
 TEST(DemoFile, RejectsMissingOrMismatchedJson) {

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "../support/corrupt_global_heap.h"
+#include "../support/corrupt_object_header.h"
 #include "core/error.h"
 #include "vlm/scores_file.h"
 #include "toy_demos.h"
@@ -168,6 +169,43 @@ TEST(ScoresFile, AShapeTheFileCannotHoldIsAnError) {
     EXPECT_TRUE(has(e, "scores: shape [")) << e;
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
+}
+
+// What the fuzzer's out-of-memory inputs were: a value size libhdf5 would
+// allocate a conversion buffer for, and an object header chunk it would
+// allocate before reading: both one line first (data/hdf5/h5_io.h,
+// data/hdf5/object_header_check.h).
+TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
+  ig::toy::Scratch d("scores_alloc");
+  // lengths' int32 datatype message (class 0, version 1, signed; size 4;
+  // offset 0, precision 32) in its own object header, its size made 3388997636
+  ASSERT_EQ(python("import h5py, numpy as np, struct\n"
+                   "p = '" + (d / "type.h5") + "'\n"
+                   "with h5py.File(p, 'w') as f:\n"
+                   "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
+                   "    f['lengths'] = np.array([6], 'i4')\n"
+                   "    f.attrs['version'] = np.int32(1)\n"
+                   "    at = h5py.h5o.get_info(f['lengths'].id).addr\n"
+                   "b = bytearray(open(p, 'rb').read())\n"
+                   "i = b.index(bytes([0x10, 8, 0, 0, 4, 0, 0, 0, 0, 0, 32, 0]), at)\n"
+                   "b[i + 4:i + 8] = struct.pack('<I', 3388997636)\n"
+                   "open(p, 'wb').write(b)\n",
+                   d.path.string()),
+            0);
+  std::string e = error_of([&] { ig::read_scores(d / "type.h5"); });
+  EXPECT_TRUE(has(e, "type.h5: lengths: values of 3388997636 bytes each (corrupt datatype?)")) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+
+  ig::write_scores(d / "header.h5", toy_scores(2));
+  const int64_t root = ig::test::root_object_header(d / "header.h5");
+  ASSERT_GT(root, 0);
+  const int64_t chunk = ig::test::corrupt_object_header(d / "header.h5", root, ig::test::HeaderPart::kFirstChunkSize);
+  ASSERT_GE(chunk, 0);
+  e = error_of([&] { ig::read_scores(d / "header.h5"); });
+  EXPECT_TRUE(has(e, "header.h5: /: corrupt object header at byte " + std::to_string(root) +
+                         ": a chunk of 4261412184 bytes at byte " + std::to_string(chunk) + " runs past the end"))
+      << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
 TEST(ScoresFile, EmptyDemoFileIsRejected) {

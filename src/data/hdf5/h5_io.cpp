@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "data/hdf5/global_heap_check.h"
+#include "data/hdf5/object_header_check.h"
 #include "data/hdf5/symbol_table_check.h"
 
 namespace ig::h5 {
@@ -74,6 +75,7 @@ bool link_exists(hid_t loc, const std::string& name) {
 static H5O_type_t object_type(hid_t loc, const std::string& name) {
   if (!link_exists(loc, name)) return H5O_TYPE_UNKNOWN;
   H5O_info_t info;
+  check_child_object_header(loc, name);  // libhdf5 reads its header next (data/hdf5/object_header_check.h)
   if (H5Oget_info_by_name(loc, name.c_str(), &info, H5P_DEFAULT) < 0) {
     H5Eclear2(H5E_DEFAULT);
     return H5O_TYPE_UNKNOWN;
@@ -97,6 +99,7 @@ std::vector<std::string> child_names(hid_t group) {
 }
 
 Handle open_group(hid_t loc, const std::string& name, const std::string& file) {
+  check_child_object_header(loc, name);
   Handle g(H5Gopen2(loc, name.c_str(), H5P_DEFAULT));
   if (!g.valid()) fail_h5(file, name, "cannot open group");
   check_symbol_table(g.get(), file, name);  // before its links are used (data/hdf5/symbol_table_check.h)
@@ -106,6 +109,7 @@ Handle open_group(hid_t loc, const std::string& name, const std::string& file) {
 Handle open_dataset(hid_t loc, const std::string& name, const std::string& file, const std::string& where) {
   if (!link_exists(loc, name)) fail(file, join(where, name), "missing dataset");
   if (!is_dataset(loc, name)) fail(file, join(where, name), "is not a dataset");
+  check_child_object_header(loc, name);
   Handle d(H5Dopen2(loc, name.c_str(), H5P_DEFAULT));
   if (!d.valid()) fail_h5(file, join(where, name), "cannot open dataset");
   return d;
@@ -117,6 +121,13 @@ std::vector<int64_t> shape_of(hid_t dataset) {
   std::vector<hsize_t> dims(std::max(n, 0));
   if (n > 0) H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   return std::vector<int64_t>(dims.begin(), dims.end());
+}
+
+void check_value_size(hid_t dataset, const std::string& file, const std::string& where) {
+  Handle type(H5Dget_type(dataset));
+  const size_t n = type.valid() ? H5Tget_size(type.get()) : 0;
+  if (n == 0 || n > 8)
+    fail(file, where, "values of " + std::to_string(n) + " bytes each (corrupt datatype?); numbers here have 1 to 8");
 }
 
 static bool is_bool_enum(hid_t type) {
@@ -143,6 +154,7 @@ namespace {
 
 template <typename T>
 std::vector<T> read_all(hid_t ds, hid_t mem_type, const std::string& file, const std::string& where) {
+  check_value_size(ds, file, where);
   std::vector<int64_t> shape = shape_of(ds);
   std::vector<T> out(static_cast<size_t>(Array<T>::count(shape)));
   if (!out.empty() && H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)

@@ -58,6 +58,11 @@ bool is_dataset(hid_t loc, const std::string& name);  // false if absent
 std::vector<std::string> child_names(hid_t group);    // in name order
 Handle open_group(hid_t loc, const std::string& name, const std::string& file);
 Handle open_dataset(hid_t loc, const std::string& name, const std::string& file, const std::string& where);
+// libhdf5 converts values through a buffer of at least one value of the
+// file's type, allocated before anything else fails: a corrupt datatype
+// size (the fuzzer's: 3388997636 bytes) is refused here first. Numbers of
+// more than 8 bytes are not ours to read anyway.
+void check_value_size(hid_t dataset, const std::string& file, const std::string& where);
 std::vector<int64_t> shape_of(hid_t dataset);
 
 // Element classes the readers accept.

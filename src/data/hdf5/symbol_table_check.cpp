@@ -6,15 +6,15 @@
 
 #include "core/error.h"
 #include "data/hdf5/hdf5_bytes.h"
+#include "data/hdf5/object_header_check.h"
 
 namespace ig::h5 {
 
 namespace {
 
 // The HDF5 file format's layouts (version 0/1 structures, libhdf5 1.10).
-constexpr uint16_t kContinuationMessage = 0x10, kSymbolTableMessage = 0x11;
-constexpr uint64_t kMaxChunk = 1 << 20;  // a bigger header chunk is left to libhdf5
-constexpr int kMaxChunks = 64, kMaxNodes = 100000;
+constexpr uint16_t kSymbolTableMessage = 0x11;
+constexpr size_t kMaxNodes = 100000;
 
 class Walker {
  public:
@@ -60,30 +60,16 @@ class Walker {
   // The symbol table message among the messages of a version 1 object
   // header at `header` and its continuation chunks.
   bool find_symbol_table(uint64_t header, uint64_t* message, uint64_t* btree, uint64_t* heap) {
-    if (!bytes_.read(header, 16, &buf_) || buf_[0] != 1) return false;  // version 2 ("OHDR") or unreadable
-    std::vector<std::pair<uint64_t, uint64_t>> chunks = {{header + 16, decode(&buf_[8], 4)}};
-    for (size_t c = 0; c < chunks.size() && c < kMaxChunks; ++c) {
-      const auto [start, size] = chunks[c];
-      if (size > kMaxChunk || !bytes_.read(start, size, &buf_)) return false;
-      for (uint64_t p = 0; p + 8 <= size;) {
-        const uint16_t type = static_cast<uint16_t>(decode(&buf_[p], 2));
-        const uint64_t n = decode(&buf_[p + 2], 2);
-        if (n > size - p - 8) break;
-        const unsigned char* data = &buf_[p + 8];
-        if (type == kSymbolTableMessage && n >= 2 * sizes_.address) {
-          *message = start + p;
-          *btree = address(data);
-          *heap = address(data + sizes_.address);
-          return true;
-        }
-        if (type == kContinuationMessage && n >= sizes_.address + sizes_.length) {
-          const uint64_t at = address(data);
-          if (!undefined(at)) chunks.push_back({sizes_.base + at, decode(data + sizes_.address, sizes_.length)});
-        }
-        p += 8 + n;
-      }
-    }
-    return false;
+    bool found = false;
+    for_each_v1_message(bytes_, sizes_, header, path_, field_, [&](const HeaderMessage& m) {
+      if (m.type != kSymbolTableMessage || m.size < 2 * sizes_.address) return true;
+      *message = m.at;
+      *btree = address(m.data);
+      *heap = address(m.data + sizes_.address);
+      found = true;
+      return false;
+    });
+    return found;
   }
 
   // n bytes at `at` into buf_ if they start with the 4-byte signature and

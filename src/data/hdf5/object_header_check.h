@@ -1,0 +1,53 @@
+#pragma once
+// A guard for libhdf5 1.10's object header reader: it allocates a header
+// chunk's size, as the file gives it, before it reads the chunk, so a
+// corrupt size (a v1 header's first chunk, a continuation message's
+// length, a v2 header's first chunk) is a request for up to 4 GiB (2^64
+// bytes for a continuation) before the error it then reports. libFuzzer
+// stops there as out of memory; a machine without overcommit, or under a
+// memory limit, would too. So the chunks are checked against the file's
+// size first, and one that runs past its end is a one-line error
+// (docs/reliability.md, Fuzzing). Structures libhdf5 itself refuses (an
+// unknown version, a superblock not at byte 0) are left to it.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "data/hdf5/hdf5_bytes.h"
+
+namespace ig::h5 {
+
+// One message of a version 1 object header: its type, where it starts
+// (its 8-byte message header) and its data.
+struct HeaderMessage {
+  uint16_t type = 0;
+  uint64_t at = 0;
+  const unsigned char* data = nullptr;
+  uint64_t size = 0;
+};
+
+// Calls visit for every message of the version 1 object header at absolute
+// byte `header` and of its continuation chunks, in file order, until visit
+// returns false. Throws ig::Error naming `path` and `field` where a chunk
+// runs past the end of the file. Returns false, visiting nothing, where
+// the header is not version 1 (a v2 "OHDR" header, or unreadable).
+bool for_each_v1_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
+                         const std::string& field, const std::function<bool(const HeaderMessage&)>& visit);
+
+// Checks the object header at absolute byte `header`: every chunk of a
+// version 1 header, the first chunk of a version 2 header (its later
+// chunks are named by messages under the first chunk's checksum).
+void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
+                         const std::string& field);
+
+// Before H5Fopen: the root group's header, from the superblock at byte 0.
+void check_root_object_header(const std::string& path);
+
+// Before H5Gopen2 / H5Dopen2 / H5Oget_info_by_name of loc/name (a hard
+// link): the header it names, in the file loc belongs to (errors name that
+// file as it was opened).
+void check_child_object_header(hid_t loc, const std::string& name);
+
+}  // namespace ig::h5
