@@ -108,6 +108,7 @@ std::string read_str_attr(const H5::H5File& f, const std::string& name, const st
   if (!has_attr(f, name)) return fallback;
   H5::Attribute a = f.openAttribute(name);
   if (a.getTypeClass() != H5T_STRING) fail(where, "attribute " + name, "expected a string");
+  h5::check_variable_length_attribute(f.getId(), name, where);  // data/hdf5/object_header_check.h
   std::string v;
   a.read(a.getStrType(), v);
   // Fixed-length strings may carry NUL padding.

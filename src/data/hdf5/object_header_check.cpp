@@ -1,11 +1,15 @@
 #include "data/hdf5/object_header_check.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "core/error.h"
 
 namespace ig::h5 {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -27,37 +31,87 @@ bool undefined(uint64_t a, size_t width) {
            " bytes)");
 }
 
+// A demo file asks for thousands of child checks (every object of every
+// trajectory): the last file's bytes and sizes are kept while its path,
+// size and modification time stay the same (opening them each time cost
+// 35 % of `demos info` on 500 demos). File times are coarse (a clock tick),
+// so a file rewritten in place at once could look the same: every open
+// through check_root_object_header starts afresh.
+struct Last {
+  std::string path;
+  std::uintmax_t size = 0;
+  fs::file_time_type time;
+  std::unique_ptr<FileBytes> bytes;
+  FormatSizes sizes;
+};
+Last& last_file() {
+  thread_local Last last;
+  return last;
+}
+
 bool fits(const FileBytes& bytes, uint64_t start, uint64_t size) {
   return start <= bytes.size() && size <= bytes.size() - start;
 }
 
 }  // namespace
 
-bool for_each_v1_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
-                         const std::string& field, const std::function<bool(const HeaderMessage&)>& visit) {
+bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
+                      const std::string& field, const std::function<bool(const HeaderMessage&)>& visit) {
   std::vector<unsigned char> buf;
-  // prefix: version 1, reserved, message count (2), reference count (4),
-  // the first chunk's size (4), padding to 16
-  if (!bytes.read(header, 16, &buf) || buf[0] != 1) return false;
-  std::vector<std::pair<uint64_t, uint64_t>> chunks = {{header + 16, decode(&buf[8], 4)}};
+  if (!bytes.read(header, 6, &buf)) return false;
+  // Version 1 prefix: version 1, reserved, message count (2), reference
+  // count (4), the first chunk's size (4), padding to 16. Version 2:
+  // "OHDR", version 2, flags, optional times (16) and attribute phase
+  // change values (4), the first chunk's size in 1, 2, 4 or 8 bytes (flags
+  // bits 0-1); its chunks end with a 4-byte checksum, continuation chunks
+  // start with "OCHK".
+  const bool v1 = buf[0] == 1;
+  if (!v1 && !(std::equal(buf.begin(), buf.begin() + 4, "OHDR") && buf[4] == 2)) return false;
+  const unsigned flags = v1 ? 0 : buf[5];
+  uint64_t first = 0, first_size = 0;
+  if (v1) {
+    if (!bytes.read(header, 16, &buf)) return false;
+    first = header + 16;
+    first_size = decode(&buf[8], 4);
+  } else {
+    const uint64_t width = uint64_t{1} << (flags & 3);
+    const uint64_t size_at = header + 6 + ((flags & 0x20) ? 16 : 0) + ((flags & 0x10) ? 4 : 0);
+    if (!bytes.read(size_at, width, &buf)) return false;
+    first = size_at + width;
+    first_size = decode(buf.data(), width);
+    if (!fits(bytes, first, first_size)) past_end(path, field, header, first, first_size, bytes.size());
+    if (first_size < 4) return true;
+    first_size -= 4;  // the checksum
+  }
+  // a message: v1 type (2), data size (2), flags (1), reserved (3); v2
+  // type (1), data size (2), flags (1), creation order (2) if the header
+  // tracks it (flags bit 2); then the data
+  const uint64_t head = v1 ? 8 : 4 + ((flags & 0x04) ? 2 : 0);
+  std::vector<std::pair<uint64_t, uint64_t>> chunks = {{first, first_size}};
   for (size_t c = 0; c < chunks.size() && c < kMaxChunks; ++c) {
     const auto [start, size] = chunks[c];
     if (!fits(bytes, start, size)) past_end(path, field, header, start, size, bytes.size());
     if (size > kMaxChunk || !bytes.read(start, size, &buf)) return true;
-    // a message: type (2), data size (2), flags (1), reserved (3), data
-    for (uint64_t p = 0; p + 8 <= size;) {
+    for (uint64_t p = 0; p + head <= size;) {
       HeaderMessage m;
-      m.type = static_cast<uint16_t>(decode(&buf[p], 2));
-      m.size = decode(&buf[p + 2], 2);
-      if (m.size > size - p - 8) break;  // libhdf5 reports a message past its chunk
+      m.type = static_cast<uint16_t>(decode(&buf[p], v1 ? 2 : 1));
+      m.size = decode(&buf[p + (v1 ? 2 : 1)], 2);
+      if (m.size > size - p - head) break;  // libhdf5 reports a message past its chunk
       m.at = start + p;
-      m.data = &buf[p + 8];
+      m.data = &buf[p + head];
       if (!visit(m)) return true;
       if (m.type == kContinuationMessage && m.size >= sizes.address + sizes.length) {
-        const uint64_t at = decode(m.data, sizes.address);
-        if (!undefined(at, sizes.address)) chunks.push_back({sizes.base + at, decode(m.data + sizes.address, sizes.length)});
+        const uint64_t at = decode(m.data, sizes.address), length = decode(m.data + sizes.address, sizes.length);
+        if (undefined(at, sizes.address)) {
+        } else if (v1) {
+          chunks.push_back({sizes.base + at, length});
+        } else if (!fits(bytes, sizes.base + at, length)) {  // "OCHK", messages, checksum
+          past_end(path, field, header, sizes.base + at, length, bytes.size());
+        } else if (length >= 8) {
+          chunks.push_back({sizes.base + at + 4, length - 8});
+        }
       }
-      p += 8 + m.size;
+      p += head + m.size;
     }
   }
   return true;
@@ -65,21 +119,11 @@ bool for_each_v1_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t he
 
 void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
                          const std::string& field) {
-  if (for_each_v1_message(bytes, sizes, header, path, field, [](const HeaderMessage&) { return true; })) return;
-  // Version 2: "OHDR", version 2, flags, optional times (16) and attribute
-  // phase change values (4), then the first chunk's size in 1, 2, 4 or 8
-  // bytes (flags bits 0-1), the chunk, a 4-byte checksum.
-  std::vector<unsigned char> buf;
-  if (!bytes.read(header, 6, &buf) || !std::equal(buf.begin(), buf.begin() + 4, "OHDR") || buf[4] != 2) return;
-  const unsigned flags = buf[5];
-  const uint64_t width = uint64_t{1} << (flags & 3);
-  const uint64_t size_at = header + 6 + ((flags & 0x20) ? 16 : 0) + ((flags & 0x10) ? 4 : 0);
-  if (!bytes.read(size_at, width, &buf)) return;
-  const uint64_t size = decode(buf.data(), width);
-  if (!fits(bytes, size_at + width, size)) past_end(path, field, header, size_at + width, size, bytes.size());
+  for_each_message(bytes, sizes, header, path, field, [](const HeaderMessage&) { return true; });
 }
 
 void check_root_object_header(const std::string& path) {
+  last_file() = Last{};
   FileBytes bytes(path);
   std::vector<unsigned char> buf;
   if (!bytes.read(0, 12, &buf) || !std::equal(buf.begin(), buf.begin() + 8, kSignature)) return;
@@ -120,20 +164,112 @@ void check_child_object_header(hid_t loc, const std::string& name) {
     return;  // the open that follows reports it
   }
   if (link.type != H5L_TYPE_HARD) return;
-  FormatSizes sizes;
-  const hid_t file = H5Iget_file_id(loc);
-  if (file >= 0) {
-    sizes = format_sizes(file);
-    H5Fclose(file);
-  }
   const ssize_t n = H5Fget_name(loc, nullptr, 0);
   if (n <= 0) return;
   std::string path(static_cast<size_t>(n), '\0');
   H5Fget_name(loc, path.data(), path.size() + 1);
-  FileBytes bytes(path);
+  Last& last = last_file();
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return;
+  const fs::file_time_type time = fs::last_write_time(path, ec);
+  if (ec) return;
+  if (!last.bytes || last.path != path || last.size != size || last.time != time) {
+    last.path = path;
+    last.size = size;
+    last.time = time;
+    last.bytes = std::make_unique<FileBytes>(path);
+    last.sizes = FormatSizes{};
+    const hid_t file = H5Iget_file_id(loc);
+    if (file >= 0) {
+      last.sizes = format_sizes(file);
+      H5Fclose(file);
+    }
+  }
+  FileBytes& bytes = *last.bytes;
+  const FormatSizes& sizes = last.sizes;
   if (!bytes.ok() || sizes.address < 2 || sizes.address > 8 || sizes.length < 2 || sizes.length > 8) return;
   if (link.u.address > bytes.size() || sizes.base > bytes.size() - link.u.address) return;
   check_object_header(bytes, sizes, sizes.base + link.u.address, path, name);
+}
+
+}  // namespace ig::h5
+
+namespace ig::h5 {
+
+namespace {
+
+constexpr uint16_t kAttributeMessage = 0x0C;
+constexpr unsigned kVariableLengthClass = 9;
+
+uint64_t pad8(uint64_t n) { return (n + 7) / 8 * 8; }
+
+// Elements of a dataspace message: version 1 (version, rank, flags, 5
+// reserved, then the sizes) or 2 (version, rank, flags, type: 0 scalar,
+// 1 simple, 2 null, then the sizes). False where it cannot be read.
+bool dataspace_elements(const unsigned char* d, uint64_t n, size_t length, uint64_t* count) {
+  if (n < 4 || (d[0] != 1 && d[0] != 2)) return false;
+  const unsigned rank = d[1];
+  const uint64_t dims = d[0] == 1 ? 8 : 4;
+  if (d[0] == 2 && d[3] == 2) return *count = 0, true;
+  if (dims + rank * length > n) return false;
+  *count = 1;
+  for (unsigned r = 0; r < rank; ++r) {
+    const uint64_t e = decode(d + dims + r * length, length);
+    if (e != 0 && *count > (uint64_t{1} << 32) / e) return false;  // left to libhdf5
+    *count *= e;
+  }
+  return true;
+}
+
+}  // namespace
+
+void check_variable_length_attribute(hid_t owner, const std::string& name, const std::string& path) {
+  H5O_info_t info;
+  if (H5Oget_info2(owner, &info, H5O_INFO_BASIC) < 0) {
+    H5Eclear2(H5E_DEFAULT);
+    return;
+  }
+  FormatSizes sizes;
+  const hid_t file = H5Iget_file_id(owner);
+  if (file >= 0) {
+    sizes = format_sizes(file);
+    H5Fclose(file);
+  }
+  FileBytes bytes(path);
+  if (!bytes.ok() || sizes.address < 2 || sizes.address > 8 || sizes.length < 2 || sizes.length > 8) return;
+  const std::string field = "attribute " + name;
+  for_each_message(bytes, sizes, sizes.base + info.addr, path, field, [&](const HeaderMessage& m) {
+    // An attribute message: version 1-3, flags (2, 3: bit 0 a shared
+    // datatype), the sizes of the name (with its NUL), datatype and
+    // dataspace (2 each), version 3 an encoding byte; then the three, each
+    // padded to 8 bytes in version 1; then the data.
+    const unsigned char* d = m.data;
+    if (m.type != kAttributeMessage || m.size < 9 || d[0] < 1 || d[0] > 3 || (d[0] > 1 && (d[1] & 1))) return true;
+    const uint64_t name_size = decode(d + 2, 2), type_size = decode(d + 4, 2), space_size = decode(d + 6, 2);
+    const uint64_t at_name = d[0] == 3 ? 9 : 8;
+    auto padded = [&](uint64_t n) { return d[0] == 1 ? pad8(n) : n; };
+    const uint64_t at_type = at_name + padded(name_size), at_space = at_type + padded(type_size),
+                   at_data = at_space + padded(space_size);
+    if (at_data > m.size || name_size == 0 || std::string(reinterpret_cast<const char*>(d + at_name),
+                                                          name_size - 1) != name)
+      return true;
+    uint64_t count = 0;
+    if (type_size < 1 || (d[at_type] & 0x0f) != kVariableLengthClass ||
+        !dataspace_elements(d + at_space, space_size, sizes.length, &count))
+      return false;
+    // each value: its length (4), the global heap collection's address, the object's index (4)
+    const uint64_t step = 8 + sizes.address;
+    for (uint64_t e = 0; e < count && at_data + (e + 1) * step <= m.size; ++e) {
+      const uint64_t length = decode(d + at_data + e * step, 4);
+      if (length > bytes.size())
+        fail(path, field,
+             "corrupt attribute message at byte " + std::to_string(m.at) + ": a variable-length value of " +
+                 std::to_string(length) + " elements, more than the whole file (" + std::to_string(bytes.size()) +
+                 " bytes)");
+    }
+    return false;
+  });
 }
 
 }  // namespace ig::h5

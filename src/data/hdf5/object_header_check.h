@@ -19,8 +19,8 @@
 
 namespace ig::h5 {
 
-// One message of a version 1 object header: its type, where it starts
-// (its 8-byte message header) and its data.
+// One message of an object header: its type, where it starts (its
+// message header) and its data.
 struct HeaderMessage {
   uint16_t type = 0;
   uint64_t at = 0;
@@ -28,17 +28,16 @@ struct HeaderMessage {
   uint64_t size = 0;
 };
 
-// Calls visit for every message of the version 1 object header at absolute
-// byte `header` and of its continuation chunks, in file order, until visit
-// returns false. Throws ig::Error naming `path` and `field` where a chunk
-// runs past the end of the file. Returns false, visiting nothing, where
-// the header is not version 1 (a v2 "OHDR" header, or unreadable).
-bool for_each_v1_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
-                         const std::string& field, const std::function<bool(const HeaderMessage&)>& visit);
+// Calls visit for every message of the object header (version 1, or 2:
+// "OHDR") at absolute byte `header` and of its continuation chunks, in file
+// order, until visit returns false. Throws ig::Error naming `path` and
+// `field` where a chunk runs past the end of the file. Returns false,
+// visiting nothing, where there is no header of either version there.
+bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
+                      const std::string& field, const std::function<bool(const HeaderMessage&)>& visit);
 
-// Checks the object header at absolute byte `header`: every chunk of a
-// version 1 header, the first chunk of a version 2 header (its later
-// chunks are named by messages under the first chunk's checksum).
+// Checks the object header at absolute byte `header`: that every chunk
+// fits in the file.
 void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
                          const std::string& field);
 
@@ -49,5 +48,14 @@ void check_root_object_header(const std::string& path);
 // link): the header it names, in the file loc belongs to (errors name that
 // file as it was opened).
 void check_child_object_header(hid_t loc, const std::string& name);
+
+// Before H5Aread of owner's attribute `name`: a variable-length value (a
+// string) claims its length in the attribute message, and libhdf5
+// allocates that much while converting it, before it finds the heap object
+// shorter (the fuzzer's: 10 GB, all of it touched, from a 10 KB file). A
+// length past the file's size is a one-line error. Attributes kept in
+// dense storage (a fractal heap, for headers with many attributes) are
+// left to libhdf5.
+void check_variable_length_attribute(hid_t owner, const std::string& name, const std::string& path);
 
 }  // namespace ig::h5

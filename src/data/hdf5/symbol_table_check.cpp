@@ -57,11 +57,11 @@ class Walker {
     fail(path_, field_, "corrupt old-style group: " + where + " gives the undefined address for its " + what);
   }
 
-  // The symbol table message among the messages of a version 1 object
-  // header at `header` and its continuation chunks.
+  // The symbol table message among the messages of the object header at
+  // `header` and its continuation chunks.
   bool find_symbol_table(uint64_t header, uint64_t* message, uint64_t* btree, uint64_t* heap) {
     bool found = false;
-    for_each_v1_message(bytes_, sizes_, header, path_, field_, [&](const HeaderMessage& m) {
+    for_each_message(bytes_, sizes_, header, path_, field_, [&](const HeaderMessage& m) {
       if (m.type != kSymbolTableMessage || m.size < 2 * sizes_.address) return true;
       *message = m.at;
       *btree = address(m.data);
