@@ -208,39 +208,47 @@ TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
-// The fuzzer's third: a string attribute's length (in its attribute
-// message) made huge; libhdf5 allocated and touched it all (10 GB from a 10
-// KB file) before failing. Now one line first (data/hdf5/object_header_check.h).
+// The fuzzer's third: a string attribute whose size (length x the size
+// of a character, both in its attribute message) is huge: libhdf5
+// allocated and touched all of it (10 GB from a 10 KB file) before failing.
+// Now one line first (data/hdf5/object_header_check.h).
 TEST(ScoresFile, ACorruptStringLengthIsAnErrorBeforeItIsAllocated) {
   ig::toy::Scratch d("scores_vlen");
   // h5py writes str attributes as variable-length strings, in the root's
-  // version 1 header (its continuation chunk): the attribute message's data
-  // is the length (4), then the heap address and index
-  ASSERT_EQ(python("import h5py, numpy as np, struct, sys\n"
-                   "p = '" + (d / "vlen.h5") + "'\n"
-                   "with h5py.File(p, 'w') as f:\n"
-                   "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
-                   "    f['lengths'] = np.array([6], 'i4')\n"
-                   "    f.attrs['version'] = np.int32(1)\n"
-                   "    f.attrs['vlm'] = 'synthetic'\n"
-                   "b = bytearray(open(p, 'rb').read())\n"
-                   "pad = lambda x: (x + 7) // 8 * 8\n"
-                   "i = b.find(b'vlm\\0')\n"
-                   "while i >= 0:\n"
-                   "    m = i - 8  # a version 1 attribute message's data; its 8-byte message header before it\n"
-                   "    if m >= 8 and struct.unpack('<H', b[m - 8:m - 6])[0] == 12 and b[m] == 1:\n"
-                   "        ns, ts, ss = struct.unpack('<HHH', b[m + 2:m + 8])\n"
-                   "        at = m + 8 + pad(ns) + pad(ts) + pad(ss)\n"
-                   "        b[at:at + 4] = struct.pack('<I', 4026531840)\n"
-                   "        open(p, 'wb').write(b); sys.exit(0)\n"
-                   "    i = b.find(b'vlm\\0', i + 1)\n"
-                   "sys.exit(1)\n",
-                   d.path.string()),
-            0);
-  const std::string e = error_of([&] { ig::read_scores(d / "vlen.h5"); });
-  EXPECT_TRUE(has(e, "vlen.h5: attribute vlm: corrupt attribute message at byte ")) << e;
-  EXPECT_TRUE(has(e, "a variable-length value of 4026531840 elements, more than the whole file")) << e;
-  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  // version 1 header (its continuation chunk). In the attribute message: the
+  // datatype (class 9; its base type, a character, sized at byte 12), then
+  // the data: the length (4), the heap address and index. The fuzzer's
+  // input had the base type's size at 1128726984 (x 9 characters = 10 GB).
+  for (const std::string part : {"length", "base"}) {
+    ASSERT_EQ(python("import h5py, numpy as np, struct, sys\n"
+                     "p = '" + (d / (part + ".h5")) + "'\n"
+                     "with h5py.File(p, 'w') as f:\n"
+                     "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
+                     "    f['lengths'] = np.array([6], 'i4')\n"
+                     "    f.attrs['version'] = np.int32(1)\n"
+                     "    f.attrs['vlm'] = 'synthetic'\n"
+                     "b = bytearray(open(p, 'rb').read())\n"
+                     "pad = lambda x: (x + 7) // 8 * 8\n"
+                     "i = b.find(b'vlm\\0')\n"
+                     "while i >= 0:\n"
+                     "    m = i - 8  # a version 1 attribute message's data; its 8-byte message header before it\n"
+                     "    if m >= 8 and struct.unpack('<H', b[m - 8:m - 6])[0] == 12 and b[m] == 1:\n"
+                     "        ns, ts, ss = struct.unpack('<HHH', b[m + 2:m + 8])\n"
+                     "        t = m + 8 + pad(ns); at = t + pad(ts) + pad(ss)\n"
+                     "        if '" + part + "' == 'length': b[at:at + 4] = struct.pack('<I', 4026531840)\n"
+                     "        else: b[t + 12:t + 16] = struct.pack('<I', 1128726984)\n"
+                     "        open(p, 'wb').write(b); sys.exit(0)\n"
+                     "    i = b.find(b'vlm\\0', i + 1)\n"
+                     "sys.exit(1)\n",
+                     d.path.string()),
+              0);
+    const std::string e = error_of([&] { ig::read_scores(d / (part + ".h5")); });
+    EXPECT_TRUE(has(e, part + ".h5: attribute vlm: corrupt attribute message at byte ")) << e;
+    EXPECT_TRUE(has(e, part == "length" ? "a variable-length value of 4026531840 x 1 bytes, more than the whole file"
+                                        : "a variable-length value of 9 x 1128726984 bytes, more than the whole file"))
+        << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
 }
 
 TEST(ScoresFile, EmptyDemoFileIsRejected) {

@@ -258,15 +258,19 @@ void check_variable_length_attribute(hid_t owner, const std::string& name, const
     if (type_size < 1 || (d[at_type] & 0x0f) != kVariableLengthClass ||
         !dataspace_elements(d + at_space, space_size, sizes.length, &count))
       return false;
-    // each value: its length (4), the global heap collection's address, the object's index (4)
+    // A variable-length datatype (class, bit fields, size: 8 bytes; then
+    // its base type's, whose size is at its byte 4): libhdf5 allocates
+    // length x base size per value. Each value: its length (4), the global
+    // heap collection's address, the object's index (4).
+    const uint64_t base = type_size >= 16 && at_type + 16 <= m.size ? decode(d + at_type + 12, 4) : 1;
     const uint64_t step = 8 + sizes.address;
     for (uint64_t e = 0; e < count && at_data + (e + 1) * step <= m.size; ++e) {
       const uint64_t length = decode(d + at_data + e * step, 4);
-      if (length > bytes.size())
+      if (length > 0 && (base == 0 || base > bytes.size() / length))
         fail(path, field,
              "corrupt attribute message at byte " + std::to_string(m.at) + ": a variable-length value of " +
-                 std::to_string(length) + " elements, more than the whole file (" + std::to_string(bytes.size()) +
-                 " bytes)");
+                 std::to_string(length) + " x " + std::to_string(base) + " bytes, more than the whole file (" +
+                 std::to_string(bytes.size()) + " bytes)");
     }
     return false;
   });

@@ -50,10 +50,10 @@ void check_root_object_header(const std::string& path);
 void check_child_object_header(hid_t loc, const std::string& name);
 
 // Before H5Aread of owner's attribute `name`: a variable-length value (a
-// string) claims its length in the attribute message, and libhdf5
-// allocates that much while converting it, before it finds the heap object
-// shorter (the fuzzer's: 10 GB, all of it touched, from a 10 KB file). A
-// length past the file's size is a one-line error. Attributes kept in
+// string) claims its length and its elements' size in the attribute
+// message, and libhdf5 allocates length x size while converting it, before
+// it finds the heap object shorter (the fuzzer's: 10 GB, all of it touched,
+// from a 10 KB file). More bytes than the whole file is a one-line error. Attributes kept in
 // dense storage (a fractal heap, for headers with many attributes) are
 // left to libhdf5.
 void check_variable_length_attribute(hid_t owner, const std::string& name, const std::string& path);
