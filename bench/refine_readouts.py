@@ -1,0 +1,80 @@
+# Offline read-outs of unrefined KSL-Net keys (issue 14, docs/ksl-net.md
+# "Refinement in the cell"): how far each way of moving a trained key to an
+# f^c peak would take it from the ground truth, without training again.
+# Needs Debian's python3 (h5py, numpy) and, in DIR/TASK/: oracle.json
+# (`ground --method oracle`), scores_<preset>.h5 (`score --vlm synthetic
+# --preset P`), argmax_<preset>.json (`ground --method vlm-only`) and
+# PREFIX_<preset>_s<seed>.json (`ground --method infoground --refine none
+# --seed S`) for presets low, medium, high.
+#   /usr/bin/python3 bench/refine_readouts.py TASK [PREFIX [SEEDS [PRESET]]]
+# Read-outs: none; cell (what --refine cell does: the f^c maximum within
+# the key's normalised frame); peakX (cell, only if that f^c is at least X
+# of the trajectory's peak); absGxS (only if f^c there >= G, window S
+# cells); cell+absGxS; glob xS (to the trajectory's f^c argmax if it lies
+# within S cells); cell+glob xS. DIR is $REFINE_DIR (default /work/g14).
+import json, math, os, sys
+import numpy as np, h5py
+def fc_of(scores, lengths, tau):
+    N, K, M, T = scores.shape
+    out = []
+    for i in range(N):
+        L = lengths[i]
+        x = tau * scores[i, :, :, :L].astype(np.float64)
+        x -= x.max(axis=2, keepdims=True)
+        e = np.exp(x); e /= e.sum(axis=2, keepdims=True)
+        out.append(e.mean(axis=1))  # [K, L]
+    return out
+def keys(path):
+    j = json.load(open(path)); return j, np.array([[k["index"] for k in t["keys"]] for t in j["trajectories"]])
+def hw(L, T):
+    if T < 2 or L <= T: return 0
+    return math.ceil((L - 1) / (T - 1) / 2 - 1e-9)
+def refine(fc, idx, T, gate, kind, scale=1):
+    out = idx.copy()
+    for i, f in enumerate(fc):
+        K, L = f.shape; w = hw(L, T) * scale
+        for k in range(K):
+            key = min(max(idx[i, k], 0), L - 1); lo, hi = max(0, key - w), min(L - 1, key + w)
+            seg = f[k, lo:hi + 1]; best = lo + int(np.argmax(seg))
+            if f[k, best] <= f[k, key]: continue
+            if kind == "global":
+                g_ = int(np.argmax(f[k]))
+                if abs(g_ - key) <= w: out[i, k] = g_
+                continue
+            if kind == "mass": ok = seg.sum() >= gate
+            elif kind == "peakshare": ok = f[k, best] >= gate * f[k].max()
+            elif kind == "abs": ok = f[k, best] >= gate
+            elif kind == "mad": ok = (f[k, best] - f[k, key]) > gate * np.median(np.abs(np.diff(f[k])))
+            else: ok = True
+            if ok: out[i, k] = best
+    return out
+task = sys.argv[1]; d = os.environ.get("REFINE_DIR", "/work/g14") + f"/{task}"; pref = sys.argv[2] if len(sys.argv) > 2 else "ig"; seeds = [int(x) for x in (sys.argv[3] if len(sys.argv) > 3 else "0,1").split(",")]
+_, truth = keys(f"{d}/oracle.json")
+for p in ["low", "medium", "high"]:
+    with h5py.File(f"{d}/scores_{p}.h5") as h:
+        fc = fc_of(h["scores"][...], h["lengths"][...], float(h.attrs["logit_scale"]))
+    _, am = keys(f"{d}/argmax_{p}.json")
+    row = {"argmax": np.abs(am - truth).mean()}
+    for s in seeds:
+        j, idx = keys(f"{d}/{pref}_{p}_s{s}.json"); T = j["parameters"]["normalised_length"]
+        r = {"none": idx, "cell": refine(fc, idx, T, 0, "all")}
+        for g in [0.5, 0.8]: r[f"peak{g}"] = refine(fc, idx, T, g, "peakshare")
+        c = r["cell"]
+        for sc in [1, 2, 3, 4]: r[f"glob x{sc}"] = refine(fc, idx, T, 0, "global", sc); r[f"cell+glob x{sc}"] = refine(fc, c, T, 0, "global", sc)
+        for g in [0.25, 0.33]:
+            for sc in [2, 3]: r[f"cell+abs{g}x{sc}"] = refine(fc, c, T, g, "abs", sc)
+        for g in [0.25, 0.33, 0.4]:
+            for sc in [1, 2, 3]: r[f"abs{g}x{sc}"] = refine(fc, idx, T, g, "abs", sc)
+        for n, v in r.items(): row.setdefault(n, []).append(np.abs(v - truth).mean())
+    print(p, " ".join(f"{n}={np.mean(v):.2f}" for n, v in row.items()))
+if len(sys.argv) > 4:
+    p = sys.argv[4]
+    with h5py.File(f"{d}/scores_{p}.h5") as h:
+        fc = fc_of(h["scores"][...], h["lengths"][...], float(h.attrs["logit_scale"]))
+    _, am = keys(f"{d}/argmax_{p}.json")
+    j, idx = keys(f"{d}/{pref}_{p}_s{seeds[0]}.json"); T = j["parameters"]["normalised_length"]
+    print("per concept MAE argmax", np.abs(am - truth).mean(0).round(2), "none", np.abs(idx - truth).mean(0).round(2),
+          "cell", np.abs(refine(fc, idx, T, 0, "all") - truth).mean(0).round(2))
+    print("signed mean none-truth", (idx - truth).mean(0).round(2), "argmax-truth", (am - truth).mean(0).round(2))
+    dist = np.abs(idx - am); print("|key-argmax| percentiles 50/75/90/99", np.percentile(dist, [50, 75, 90, 99], axis=0).round(1).tolist())
+    print("T", T, "lengths", np.percentile([f.shape[1] for f in fc], [0, 50, 100]))
