@@ -103,12 +103,12 @@ void write_num_attr(H5::H5File& f, const std::string& name, const H5::PredType& 
 
 bool has_attr(const H5::H5File& f, const std::string& name) { return f.attrExists(name); }
 
+
 std::string read_str_attr(const H5::H5File& f, const std::string& name, const std::string& fallback,
                           const std::string& where) {
   if (!has_attr(f, name)) return fallback;
   H5::Attribute a = f.openAttribute(name);
   if (a.getTypeClass() != H5T_STRING) fail(where, "attribute " + name, "expected a string");
-  h5::check_variable_length_attribute(f.getId(), name, where);  // data/hdf5/object_header_check.h
   std::string v;
   a.read(a.getStrType(), v);
   // Fixed-length strings may carry NUL padding.
@@ -131,7 +131,9 @@ H5::H5File open_h5(const std::string& path) {
   H5::Exception::dontPrint();
   if (H5Fis_hdf5(path.c_str()) <= 0) fail(path, "", "not a readable HDF5 file");
   h5::check_root_object_header(path);  // libhdf5 reads it while opening (data/hdf5/object_header_check.h)
-  return H5::H5File(path, H5F_ACC_RDONLY);
+  H5::H5File f(path, H5F_ACC_RDONLY);
+  h5::check_attributes(f.getId(), path);  // the root's, before any is looked up or read
+  return f;
 }
 
 void check_finite(const float* p, int64_t n, const std::string& where, const std::string& what) {

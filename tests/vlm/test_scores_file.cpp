@@ -211,15 +211,17 @@ TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
 // The fuzzer's third: a string attribute whose size (length x the size
 // of a character, both in its attribute message) is huge: libhdf5
 // allocated and touched all of it (10 GB from a 10 KB file) before failing.
-// Now one line first (data/hdf5/object_header_check.h).
-TEST(ScoresFile, ACorruptStringLengthIsAnErrorBeforeItIsAllocated) {
+// Its fourth: an attribute's name size past its message, which libhdf5
+// copies out regardless (a heap read overflow in H5Aexists). Now one line
+// first (data/hdf5/object_header_check.h).
+TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
   ig::toy::Scratch d("scores_vlen");
   // h5py writes str attributes as variable-length strings, in the root's
   // version 1 header (its continuation chunk). In the attribute message: the
   // datatype (class 9; its base type, a character, sized at byte 12), then
   // the data: the length (4), the heap address and index. The fuzzer's
   // input had the base type's size at 1128726984 (x 9 characters = 10 GB).
-  for (const std::string part : {"length", "base"}) {
+  for (const std::string part : {"length", "base", "name"}) {
     ASSERT_EQ(python("import h5py, numpy as np, struct, sys\n"
                      "p = '" + (d / (part + ".h5")) + "'\n"
                      "with h5py.File(p, 'w') as f:\n"
@@ -236,17 +238,23 @@ TEST(ScoresFile, ACorruptStringLengthIsAnErrorBeforeItIsAllocated) {
                      "        ns, ts, ss = struct.unpack('<HHH', b[m + 2:m + 8])\n"
                      "        t = m + 8 + pad(ns); at = t + pad(ts) + pad(ss)\n"
                      "        if '" + part + "' == 'length': b[at:at + 4] = struct.pack('<I', 4026531840)\n"
-                     "        else: b[t + 12:t + 16] = struct.pack('<I', 1128726984)\n"
+                     "        elif '" + part + "' == 'base': b[t + 12:t + 16] = struct.pack('<I', 1128726984)\n"
+                     "        else: b[m + 2:m + 4] = struct.pack('<H', 60000)\n"
                      "        open(p, 'wb').write(b); sys.exit(0)\n"
                      "    i = b.find(b'vlm\\0', i + 1)\n"
                      "sys.exit(1)\n",
                      d.path.string()),
               0);
     const std::string e = error_of([&] { ig::read_scores(d / (part + ".h5")); });
-    EXPECT_TRUE(has(e, part + ".h5: attribute vlm: corrupt attribute message at byte ")) << e;
-    EXPECT_TRUE(has(e, part == "length" ? "a variable-length value of 4026531840 x 1 bytes, more than the whole file"
-                                        : "a variable-length value of 9 x 1128726984 bytes, more than the whole file"))
-        << e;
+    if (part == "name") {  // libhdf5 would copy 60000 bytes of name out of a message of a few dozen
+      EXPECT_TRUE(has(e, "name.h5: attributes: corrupt attribute message at byte ")) << e;
+      EXPECT_TRUE(has(e, ": its name, datatype and dataspace take 60")) << e;
+    } else {
+      EXPECT_TRUE(has(e, part + ".h5: attribute vlm: corrupt attribute message at byte ")) << e;
+      EXPECT_TRUE(has(e, part == "length" ? "a variable-length value of 4026531840 x 1 bytes, more than the whole file"
+                                          : "a variable-length value of 9 x 1128726984 bytes, more than the whole file"))
+          << e;
+    }
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
 }

@@ -279,6 +279,7 @@ void write_string_attribute(hid_t loc, const std::string& name, const std::strin
 }
 
 std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& file) {
+  check_attributes(loc, file);  // before libhdf5 decodes them (data/hdf5/object_header_check.h)
   if (H5Aexists(loc, name.c_str()) <= 0) {
     H5Eclear2(H5E_DEFAULT);
     return "";
@@ -293,7 +294,6 @@ std::string read_string_attribute(hid_t loc, const std::string& name, const std:
     // H5Aread spin for ever (data/hdf5/global_heap_check.h).
     Handle owner(H5Iget_file_id(attr.get()));
     if (owner.valid()) check_global_heaps(owner.get(), file, "attribute " + name);
-    check_variable_length_attribute(loc, name, file);  // its length, before libhdf5 allocates it
     Handle mem(H5Tcopy(H5T_C_S1));
     H5Tset_size(mem.get(), H5T_VARIABLE);
     char* p = nullptr;

@@ -1,6 +1,7 @@
 #include "data/hdf5/object_header_check.h"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -224,7 +225,7 @@ bool dataspace_elements(const unsigned char* d, uint64_t n, size_t length, uint6
 
 }  // namespace
 
-void check_variable_length_attribute(hid_t owner, const std::string& name, const std::string& path) {
+void check_attributes(hid_t owner, const std::string& path) {
   H5O_info_t info;
   if (H5Oget_info2(owner, &info, H5O_INFO_BASIC) < 0) {
     H5Eclear2(H5E_DEFAULT);
@@ -238,31 +239,35 @@ void check_variable_length_attribute(hid_t owner, const std::string& name, const
   }
   FileBytes bytes(path);
   if (!bytes.ok() || sizes.address < 2 || sizes.address > 8 || sizes.length < 2 || sizes.length > 8) return;
-  const std::string field = "attribute " + name;
-  for_each_message(bytes, sizes, sizes.base + info.addr, path, field, [&](const HeaderMessage& m) {
+  for_each_message(bytes, sizes, sizes.base + info.addr, path, "attributes", [&](const HeaderMessage& m) {
     // An attribute message: version 1-3, flags (2, 3: bit 0 a shared
     // datatype), the sizes of the name (with its NUL), datatype and
     // dataspace (2 each), version 3 an encoding byte; then the three, each
     // padded to 8 bytes in version 1; then the data.
     const unsigned char* d = m.data;
-    if (m.type != kAttributeMessage || m.size < 9 || d[0] < 1 || d[0] > 3 || (d[0] > 1 && (d[1] & 1))) return true;
+    if (m.type != kAttributeMessage || m.size < 8 || d[0] < 1 || d[0] > 3) return true;  // libhdf5 refuses the version
     const uint64_t name_size = decode(d + 2, 2), type_size = decode(d + 4, 2), space_size = decode(d + 6, 2);
     const uint64_t at_name = d[0] == 3 ? 9 : 8;
     auto padded = [&](uint64_t n) { return d[0] == 1 ? pad8(n) : n; };
     const uint64_t at_type = at_name + padded(name_size), at_space = at_type + padded(type_size),
                    at_data = at_space + padded(space_size);
-    if (at_data > m.size || name_size == 0 || std::string(reinterpret_cast<const char*>(d + at_name),
-                                                          name_size - 1) != name)
-      return true;
+    // libhdf5 copies the three out of the message by these sizes without
+    // checking them against it (a heap read overflow, found by fuzz_scores)
+    if (at_data > m.size || name_size == 0)
+      fail(path, "attributes",
+           "corrupt attribute message at byte " + std::to_string(m.at) + ": its name, datatype and dataspace take " +
+               std::to_string(at_data) + " bytes of its " + std::to_string(m.size));
+    const std::string field = "attribute " + std::string(reinterpret_cast<const char*>(d + at_name),
+                                                         strnlen(reinterpret_cast<const char*>(d + at_name), name_size));
     uint64_t count = 0;
-    if (type_size < 1 || (d[at_type] & 0x0f) != kVariableLengthClass ||
+    if ((d[0] > 1 && (d[1] & 1)) || type_size < 1 || (d[at_type] & 0x0f) != kVariableLengthClass ||
         !dataspace_elements(d + at_space, space_size, sizes.length, &count))
-      return false;
+      return true;
     // A variable-length datatype (class, bit fields, size: 8 bytes; then
     // its base type's, whose size is at its byte 4): libhdf5 allocates
     // length x base size per value. Each value: its length (4), the global
     // heap collection's address, the object's index (4).
-    const uint64_t base = type_size >= 16 && at_type + 16 <= m.size ? decode(d + at_type + 12, 4) : 1;
+    const uint64_t base = type_size >= 16 ? decode(d + at_type + 12, 4) : 1;
     const uint64_t step = 8 + sizes.address;
     for (uint64_t e = 0; e < count && at_data + (e + 1) * step <= m.size; ++e) {
       const uint64_t length = decode(d + at_data + e * step, 4);
@@ -272,7 +277,7 @@ void check_variable_length_attribute(hid_t owner, const std::string& name, const
                  std::to_string(length) + " x " + std::to_string(base) + " bytes, more than the whole file (" +
                  std::to_string(bytes.size()) + " bytes)");
     }
-    return false;
+    return true;
   });
 }
 

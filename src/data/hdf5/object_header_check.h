@@ -49,13 +49,18 @@ void check_root_object_header(const std::string& path);
 // file as it was opened).
 void check_child_object_header(hid_t loc, const std::string& name);
 
-// Before H5Aread of owner's attribute `name`: a variable-length value (a
-// string) claims its length and its elements' size in the attribute
-// message, and libhdf5 allocates length x size while converting it, before
-// it finds the heap object shorter (the fuzzer's: 10 GB, all of it touched,
-// from a 10 KB file). More bytes than the whole file is a one-line error. Attributes kept in
-// dense storage (a fractal heap, for headers with many attributes) are
-// left to libhdf5.
-void check_variable_length_attribute(hid_t owner, const std::string& name, const std::string& path);
+// Before libhdf5 looks up, opens or reads any attribute of `owner` (a
+// group or dataset, open, in the file at `path`), every attribute message
+// of its header:
+// - its name, datatype and dataspace must fit in the message: libhdf5
+//   copies them out by the sizes the message gives, unchecked (a heap read
+//   overflow in H5Aexists, found by fuzz_scores);
+// - a variable-length value (a string) claims its length and its elements'
+//   size, and libhdf5 allocates length x size while converting it, before
+//   it finds the heap object shorter (the fuzzer's: 10 GB, all of it
+//   touched, from a 10 KB file): more bytes than the whole file is refused.
+// One-line errors. Attributes in dense storage (a fractal heap, for headers
+// with many attributes; none of ours or ManiSkill's) are left to libhdf5.
+void check_attributes(hid_t owner, const std::string& path);
 
 }  // namespace ig::h5
