@@ -351,6 +351,7 @@ TEST(DemoFile, AnUndefinedAddressInAnOldStyleGroupIsAnErrorNotACrash) {
       {Part::kHeapDataSegment, "the local heap at byte %d gives the undefined address for its data segment"},
       {Part::kBTreeChild, "the B-tree node at byte %d gives the undefined address for its child 0"},
       {Part::kHeapSize, "the local heap at byte %d gives a data segment of 18446744073709551615 bytes that runs past"},
+      {Part::kMessageSize, "the symbol table message at byte %d has 0 bytes of data, not 16"},
   };
   for (const auto& [part, expect] : cases) {
     TempDir dir("stab");

@@ -14,7 +14,9 @@
 
 namespace ig::test {
 
-enum class SymbolTablePart { kHeapAddress, kHeapDataSegment, kBTreeChild, kHeapSize };
+// kMessageSize: the symbol table message says 0 bytes of data (libhdf5
+// decodes its addresses anyway).
+enum class SymbolTablePart { kHeapAddress, kHeapDataSegment, kBTreeChild, kHeapSize, kMessageSize };
 
 // Returns the byte offset of the structure that now names the undefined
 // address (the symbol table message, the local heap, the B-tree node), or
@@ -45,6 +47,13 @@ inline int64_t corrupt_symbol_table(const std::string& path, SymbolTablePart par
       if (m == std::string::npos) return -1;
       undefine(m + 8);
       at = static_cast<int64_t>(m) - 8;  // the message starts with its 8-byte header
+      break;
+    }
+    case SymbolTablePart::kMessageSize: {  // the message header's 2-byte data size
+      const size_t m = bytes.find(bytes.substr(80, 16), 96);
+      if (m == std::string::npos) return -1;
+      bytes[m - 6] = bytes[m - 5] = 0;
+      at = static_cast<int64_t>(m) - 8;
       break;
     }
     case SymbolTablePart::kHeapDataSegment:

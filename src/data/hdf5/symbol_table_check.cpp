@@ -62,7 +62,14 @@ class Walker {
   bool find_symbol_table(uint64_t header, uint64_t* message, uint64_t* btree, uint64_t* heap) {
     bool found = false;
     for_each_message(bytes_, sizes_, header, path_, field_, [&](const HeaderMessage& m) {
-      if (m.type != kSymbolTableMessage || m.size < 2 * sizes_.address) return true;
+      if (m.type != kSymbolTableMessage) return true;
+      // libhdf5 decodes the two addresses whatever the message's size says,
+      // from the bytes after it (fuzz_demo_h5: a size of 0, then a heap
+      // address whose heap claims 2^62 bytes)
+      if (m.size < 2 * sizes_.address)
+        fail(path_, field_,
+             "corrupt old-style group: the symbol table message at byte " + std::to_string(m.at) + " has " +
+                 std::to_string(m.size) + " bytes of data, not " + std::to_string(2 * sizes_.address));
       *message = m.at;
       *btree = address(m.data);
       *heap = address(m.data + sizes_.address);
