@@ -211,8 +211,9 @@ TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
 // The fuzzer's third: a string attribute whose size (length x the size
 // of a character, both in its attribute message) is huge: libhdf5
 // allocated and touched all of it (10 GB from a 10 KB file) before failing.
-// Its fourth: an attribute's name size past its message, which libhdf5
-// copies out regardless (a heap read overflow in H5Aexists). Now one line
+// Its fourth and fifth: an attribute's name size past its message, and a
+// value larger than the message's data, both of which libhdf5 copies out
+// regardless (heap read overflows in H5Aexists). Now one line
 // first (data/hdf5/object_header_check.h).
 TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
   ig::toy::Scratch d("scores_vlen");
@@ -221,7 +222,7 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
   // datatype (class 9; its base type, a character, sized at byte 12), then
   // the data: the length (4), the heap address and index. The fuzzer's
   // input had the base type's size at 1128726984 (x 9 characters = 10 GB).
-  for (const std::string part : {"length", "base", "name"}) {
+  for (const std::string part : {"length", "base", "name", "data"}) {
     ASSERT_EQ(python("import h5py, numpy as np, struct, sys\n"
                      "p = '" + (d / (part + ".h5")) + "'\n"
                      "with h5py.File(p, 'w') as f:\n"
@@ -231,7 +232,8 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
                      "    f.attrs['vlm'] = 'synthetic'\n"
                      "b = bytearray(open(p, 'rb').read())\n"
                      "pad = lambda x: (x + 7) // 8 * 8\n"
-                     "i = b.find(b'vlm\\0')\n"
+                     "nm = b'version\\0' if '" + part + "' == 'data' else b'vlm\\0'\n"
+                     "i = b.find(nm)\n"
                      "while i >= 0:\n"
                      "    m = i - 8  # a version 1 attribute message's data; its 8-byte message header before it\n"
                      "    if m >= 8 and struct.unpack('<H', b[m - 8:m - 6])[0] == 12 and b[m] == 1:\n"
@@ -239,14 +241,18 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
                      "        t = m + 8 + pad(ns); at = t + pad(ts) + pad(ss)\n"
                      "        if '" + part + "' == 'length': b[at:at + 4] = struct.pack('<I', 4026531840)\n"
                      "        elif '" + part + "' == 'base': b[t + 12:t + 16] = struct.pack('<I', 1128726984)\n"
-                     "        else: b[m + 2:m + 4] = struct.pack('<H', 60000)\n"
+                     "        elif '" + part + "' == 'name': b[m + 2:m + 4] = struct.pack('<H', 60000)\n"
+                     "        else: b[t + 4:t + 8] = struct.pack('<I', 12)  # version's int32 made 12 bytes\n"
                      "        open(p, 'wb').write(b); sys.exit(0)\n"
-                     "    i = b.find(b'vlm\\0', i + 1)\n"
+                     "    i = b.find(nm, i + 1)\n"
                      "sys.exit(1)\n",
                      d.path.string()),
               0);
     const std::string e = error_of([&] { ig::read_scores(d / (part + ".h5")); });
-    if (part == "name") {  // libhdf5 would copy 60000 bytes of name out of a message of a few dozen
+    if (part == "data") {  // libhdf5 would copy 12 bytes out of 8
+      EXPECT_TRUE(has(e, "data.h5: attribute version: corrupt attribute message at byte ")) << e;
+      EXPECT_TRUE(has(e, ": 1 values of 12 bytes do not fit in its 8 bytes of data")) << e;
+    } else if (part == "name") {  // libhdf5 would copy 60000 bytes of name out of a message of a few dozen
       EXPECT_TRUE(has(e, "name.h5: attributes: corrupt attribute message at byte ")) << e;
       EXPECT_TRUE(has(e, ": its name, datatype and dataspace take 60")) << e;
     } else {

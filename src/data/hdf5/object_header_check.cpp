@@ -260,9 +260,19 @@ void check_attributes(hid_t owner, const std::string& path) {
     const std::string field = "attribute " + std::string(reinterpret_cast<const char*>(d + at_name),
                                                          strnlen(reinterpret_cast<const char*>(d + at_name), name_size));
     uint64_t count = 0;
-    if ((d[0] > 1 && (d[1] & 1)) || type_size < 1 || (d[at_type] & 0x0f) != kVariableLengthClass ||
-        !dataspace_elements(d + at_space, space_size, sizes.length, &count))
-      return true;
+    if ((d[0] > 1 && (d[1] & 1)) || type_size < 8 || !dataspace_elements(d + at_space, space_size, sizes.length, &count))
+      return true;  // a shared datatype (a reference), or parts libhdf5 refuses itself
+    // The data: count values of the datatype's size (its bytes 4-7; a
+    // variable-length value is stored as its length, heap address and
+    // index), copied out of the message as unchecked (fuzz_scores: a
+    // 12-byte integer in 8 bytes of data).
+    const bool variable = (d[at_type] & 0x0f) == kVariableLengthClass;
+    const uint64_t value = variable ? 8 + sizes.address : decode(d + at_type + 4, 4);
+    if (value != 0 && count > (m.size - at_data) / value)
+      fail(path, field,
+           "corrupt attribute message at byte " + std::to_string(m.at) + ": " + std::to_string(count) + " values of " +
+               std::to_string(value) + " bytes do not fit in its " + std::to_string(m.size - at_data) + " bytes of data");
+    if (!variable) return true;
     // A variable-length datatype (class, bit fields, size: 8 bytes; then
     // its base type's, whose size is at its byte 4): libhdf5 allocates
     // length x base size per value. Each value: its length (4), the global

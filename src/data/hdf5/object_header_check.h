@@ -52,9 +52,10 @@ void check_child_object_header(hid_t loc, const std::string& name);
 // Before libhdf5 looks up, opens or reads any attribute of `owner` (a
 // group or dataset, open, in the file at `path`), every attribute message
 // of its header:
-// - its name, datatype and dataspace must fit in the message: libhdf5
-//   copies them out by the sizes the message gives, unchecked (a heap read
-//   overflow in H5Aexists, found by fuzz_scores);
+// - its name, datatype, dataspace and data (values x the datatype's size)
+//   must fit in the message: libhdf5 copies them out by the sizes the
+//   message gives, unchecked (heap read overflows in H5Aexists, found by
+//   fuzz_scores);
 // - a variable-length value (a string) claims its length and its elements'
 //   size, and libhdf5 allocates length x size while converting it, before
 //   it finds the heap object shorter (the fuzzer's: 10 GB, all of it
