@@ -265,6 +265,38 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
   }
 }
 
+// A variable-length string whose heap address is 0 reads as a null
+// pointer (a "null string"), which HDF5's C++ Attribute::read gave to
+// strlen (fuzz_scores: SEGV); it is "".
+TEST(ScoresFile, ANullVariableLengthStringIsEmptyNotACrash) {
+  ig::toy::Scratch d("scores_null_str");
+  ASSERT_EQ(python("import h5py, numpy as np, struct, sys\n"
+                   "p = '" + (d / "n.h5") + "'\n"
+                   "with h5py.File(p, 'w') as f:\n"
+                   "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
+                   "    f['lengths'] = np.array([6], 'i4')\n"
+                   "    f.attrs['version'] = np.int32(1)\n"
+                   "    f.attrs['vlm'] = 'synthetic'\n"
+                   "    f.attrs['demos'] = 'demos.h5'\n"
+                   "b = bytearray(open(p, 'rb').read())\n"
+                   "pad = lambda x: (x + 7) // 8 * 8\n"
+                   "i = b.find(b'vlm\\0')\n"
+                   "while i >= 0:\n"
+                   "    m = i - 8  # a version 1 attribute message's data\n"
+                   "    if m >= 8 and struct.unpack('<H', b[m - 8:m - 6])[0] == 12 and b[m] == 1:\n"
+                   "        ns, ts, ss = struct.unpack('<HHH', b[m + 2:m + 8])\n"
+                   "        at = m + 8 + pad(ns) + pad(ts) + pad(ss)\n"
+                   "        b[at + 4:at + 12] = bytes(8)  # the value's heap address\n"
+                   "        open(p, 'wb').write(b); sys.exit(0)\n"
+                   "    i = b.find(b'vlm\\0', i + 1)\n"
+                   "sys.exit(1)\n",
+                   d.path.string()),
+            0);
+  const ig::Scores s = ig::read_scores(d / "n.h5");
+  EXPECT_EQ(s.vlm, "");
+  EXPECT_EQ(s.demos, "demos.h5");
+}
+
 TEST(ScoresFile, EmptyDemoFileIsRejected) {
   ig::toy::Scratch d("scores_empty");
   std::string e = error_of([&] {
