@@ -64,8 +64,8 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
   // count (4), the first chunk's size (4), padding to 16. Version 2:
   // "OHDR", version 2, flags, optional times (16) and attribute phase
   // change values (4), the first chunk's size in 1, 2, 4 or 8 bytes (flags
-  // bits 0-1); its chunks end with a 4-byte checksum, continuation chunks
-  // start with "OCHK".
+  // bits 0-1: the bytes of messages that follow, a 4-byte checksum after
+  // them); a continuation block is "OCHK", messages, a checksum.
   const bool v1 = buf[0] == 1;
   if (!v1 && !(std::equal(buf.begin(), buf.begin() + 4, "OHDR") && buf[4] == 2)) return false;
   const unsigned flags = v1 ? 0 : buf[5];
@@ -81,8 +81,6 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
     first = size_at + width;
     first_size = decode(buf.data(), width);
     if (!fits(bytes, first, first_size)) past_end(path, field, header, first, first_size, bytes.size());
-    if (first_size < 4) return true;
-    first_size -= 4;  // the checksum
   }
   // a message: v1 type (2), data size (2), flags (1), reserved (3); v2
   // type (1), data size (2), flags (1), creation order (2) if the header
