@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "core/files/atomic_file.h"
@@ -404,6 +405,29 @@ TEST(DemoFile, AnObjectHeaderChunkPastTheEndIsAnErrorBeforeItIsAllocated) {
         << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
+}
+
+// A version 0 superblock's driver information block claiming 4 GiB:
+// libhdf5 grew its cache entry to that before failing (fuzz_demo_h5).
+TEST(DemoFile, ADriverInformationBlockPastTheEndIsAnErrorBeforeItIsAllocated) {
+  TempDir dir("drvinfo");
+  std::string b;
+  {
+    std::ifstream in(kReal, std::ios::binary);
+    b.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_EQ(b[8], 0);   // superblock version 0
+  ASSERT_EQ(b[13], 8);  // 8-byte addresses: base, free space, end of file, driver block at bytes 24-55
+  const uint64_t at = b.size();
+  for (int i = 0; i < 8; ++i) b[48 + i] = static_cast<char>((at >> (8 * i)) & 0xff);
+  b += std::string("\0\0\0\0\x58\xfd\xff\xfd", 8) + "NCSAmult";  // version 0, size 4261412184, driver name
+  std::ofstream(dir / "t.h5", std::ios::binary) << b;
+  fs::copy_file(ig::demo_json_path(kReal), dir / "t.json");
+  const std::string msg = error_of([&] { ig::DemoReader r(dir / "t.h5"); });
+  EXPECT_TRUE(has(msg, dir / "t.h5: /: corrupt superblock: the driver information block at byte " +
+                           std::to_string(at) + " claims 4261412184 bytes, past the end of the file"))
+      << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
 
 TEST(DemoFile, RejectsMissingOrMismatchedJson) {

@@ -150,7 +150,21 @@ void check_root_object_header(const std::string& path) {
   }
   if (sizes.address < 2 || sizes.address > 8 || !bytes.read(addresses, sizes.address, &buf)) return;
   sizes.base = decode(buf.data(), sizes.address);
-  if (sizes.length < 2 || sizes.length > 8 || !bytes.read(root_at, sizes.address, &buf)) return;
+  if (sizes.length < 2 || sizes.length > 8) return;
+  if (version <= 1 && bytes.read(addresses + 3 * sizes.address, sizes.address, &buf)) {
+    // The driver information block (version 0 superblocks): version,
+    // 3 reserved, the information's size (4), the driver's name (8), the
+    // information; libhdf5 grows the superblock's cache entry to that size
+    // before reading it (fuzz_demo_h5: 4,261,412,184 bytes).
+    const uint64_t driver = decode(buf.data(), sizes.address);
+    if (!undefined(driver, sizes.address) && sizes.base <= bytes.size() && driver <= bytes.size() - sizes.base &&
+        bytes.read(sizes.base + driver, 8, &buf) && !fits(bytes, sizes.base + driver + 16, decode(&buf[4], 4)))
+      fail(path, "/",
+           "corrupt superblock: the driver information block at byte " + std::to_string(sizes.base + driver) +
+               " claims " + std::to_string(decode(&buf[4], 4)) + " bytes, past the end of the file (" +
+               std::to_string(bytes.size()) + " bytes)");
+  }
+  if (!bytes.read(root_at, sizes.address, &buf)) return;
   const uint64_t root = decode(buf.data(), sizes.address);
   if (undefined(root, sizes.address) || sizes.base > bytes.size() || root > bytes.size() - sizes.base) return;
   check_object_header(bytes, sizes, sizes.base + root, path, "/");

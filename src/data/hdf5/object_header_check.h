@@ -41,7 +41,9 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
 void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
                          const std::string& field);
 
-// Before H5Fopen: the root group's header, from the superblock at byte 0.
+// Before H5Fopen: what libhdf5 sizes from the superblock at byte 0 while
+// opening: a version 0/1 superblock's driver information block, and the
+// root group's header.
 void check_root_object_header(const std::string& path);
 
 // Before H5Gopen2 / H5Dopen2 / H5Oget_info_by_name of loc/name (a hard
