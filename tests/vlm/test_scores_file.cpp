@@ -222,7 +222,7 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
   // datatype (class 9; its base type, a character, sized at byte 12), then
   // the data: the length (4), the heap address and index. The fuzzer's
   // input had the base type's size at 1128726984 (x 9 characters = 10 GB).
-  for (const std::string part : {"length", "base", "name", "data"}) {
+  for (const std::string part : {"length", "base", "name", "data", "bits"}) {
     ASSERT_EQ(python("import h5py, numpy as np, struct, sys\n"
                      "p = '" + (d / (part + ".h5")) + "'\n"
                      "with h5py.File(p, 'w') as f:\n"
@@ -232,7 +232,7 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
                      "    f.attrs['vlm'] = 'synthetic'\n"
                      "b = bytearray(open(p, 'rb').read())\n"
                      "pad = lambda x: (x + 7) // 8 * 8\n"
-                     "nm = b'version\\0' if '" + part + "' == 'data' else b'vlm\\0'\n"
+                     "nm = b'version\\0' if '" + part + "' in ('data', 'bits') else b'vlm\\0'\n"
                      "i = b.find(nm)\n"
                      "while i >= 0:\n"
                      "    m = i - 8  # a version 1 attribute message's data; its 8-byte message header before it\n"
@@ -242,14 +242,18 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
                      "        if '" + part + "' == 'length': b[at:at + 4] = struct.pack('<I', 4026531840)\n"
                      "        elif '" + part + "' == 'base': b[t + 12:t + 16] = struct.pack('<I', 1128726984)\n"
                      "        elif '" + part + "' == 'name': b[m + 2:m + 4] = struct.pack('<H', 60000)\n"
-                     "        else: b[t + 4:t + 8] = struct.pack('<I', 12)  # version's int32 made 12 bytes\n"
+                     "        elif '" + part + "' == 'data': b[t + 4:t + 8] = struct.pack('<I', 12)  # version's int32 made 12 bytes\n"
+                     "        else: b[t + 10:t + 12] = struct.pack('<H', 4000)  # its precision made 4000 bits\n"
                      "        open(p, 'wb').write(b); sys.exit(0)\n"
                      "    i = b.find(nm, i + 1)\n"
                      "sys.exit(1)\n",
                      d.path.string()),
               0);
     const std::string e = error_of([&] { ig::read_scores(d / (part + ".h5")); });
-    if (part == "data") {  // libhdf5 would copy 12 bytes out of 8
+    if (part == "bits") {  // libhdf5 would convert 4000 bits of a 4-byte integer
+      EXPECT_TRUE(has(e, "bits.h5: attribute version: corrupt attribute message at byte ")) << e;
+      EXPECT_TRUE(has(e, ": a 4-byte number with 4000 bits from bit 0")) << e;
+    } else if (part == "data") {  // libhdf5 would copy 12 bytes out of 8
       EXPECT_TRUE(has(e, "data.h5: attribute version: corrupt attribute message at byte ")) << e;
       EXPECT_TRUE(has(e, ": 1 values of 12 bytes do not fit in its 8 bytes of data")) << e;
     } else if (part == "name") {  // libhdf5 would copy 60000 bytes of name out of a message of a few dozen

@@ -274,6 +274,19 @@ void check_attributes(hid_t owner, const std::string& path) {
     uint64_t count = 0;
     if ((d[0] > 1 && (d[1] & 1)) || type_size < 8 || !dataspace_elements(d + at_space, space_size, sizes.length, &count))
       return true;  // a shared datatype (a reference), or parts libhdf5 refuses itself
+    // A fixed-point or floating-point type's bits (bit offset and
+    // precision, 2 bytes each at its bytes 8-11) must lie inside its size:
+    // libhdf5 converts by them, reading past the value otherwise
+    // (fuzz_scores: SIGBUS in H5T__bit_copy).
+    const unsigned type_class = d[at_type] & 0x0f;
+    if ((type_class == 0 || type_class == 1) && type_size >= 12) {
+      const uint64_t value_bytes = decode(d + at_type + 4, 4), offset = decode(d + at_type + 8, 2),
+                     precision = decode(d + at_type + 10, 2);
+      if (precision == 0 || offset + precision > 8 * value_bytes)
+        fail(path, field,
+             "corrupt attribute message at byte " + std::to_string(m.at) + ": a " + std::to_string(value_bytes) +
+                 "-byte number with " + std::to_string(precision) + " bits from bit " + std::to_string(offset));
+    }
     // The data: count values of the datatype's size (its bytes 4-7; a
     // variable-length value is stored as its length, heap address and
     // index), copied out of the message as unchecked (fuzz_scores: a
