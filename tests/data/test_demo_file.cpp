@@ -407,6 +407,25 @@ TEST(DemoFile, AnObjectHeaderChunkPastTheEndIsAnErrorBeforeItIsAllocated) {
   }
 }
 
+// A continuation message whose data size says 0: libhdf5 still decodes a
+// chunk's address and length from the bytes after it and allocated the
+// chunk (fuzz_demo_h5: 171 GB at the root, while the file opened).
+TEST(DemoFile, AContinuationMessageTooShortForItsChunkIsAnErrorBeforeItIsAllocated) {
+  TempDir dir("ocont");
+  fs::copy_file(kReal, dir / "t.h5");
+  fs::permissions(dir / "t.h5", fs::perms::owner_write, fs::perm_options::add);
+  const int64_t header = ig::test::root_object_header(dir / "t.h5");
+  ASSERT_GT(header, 0);
+  const int64_t message = ig::test::corrupt_object_header(dir / "t.h5", header, ig::test::HeaderPart::kContinuationDataSize);
+  ASSERT_EQ(message, header + 16);
+  const std::string msg = error_of([&] { ig::DemoReader r(dir / "t.h5"); });
+  EXPECT_TRUE(has(msg, dir / "t.h5: /: corrupt object header at byte " + std::to_string(header) +
+                           ": the continuation message at byte " + std::to_string(message) +
+                           " has 0 bytes of data, not 16"))
+      << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
 // A version 0 superblock's driver information block claiming 4 GiB:
 // libhdf5 grew its cache entry to that before failing (fuzz_demo_h5).
 TEST(DemoFile, ADriverInformationBlockPastTheEndIsAnErrorBeforeItIsAllocated) {

@@ -19,8 +19,11 @@ constexpr uint64_t kHugeChunk = 4261412184;
 // kFirstChunkSize, kContinuationLength: a version 1 header (4261412184
 // bytes); kV2SizeWidth: a version 2 ("OHDR") header's flags made to say its
 // first chunk's size takes 8 bytes, so the size read is whatever 8 bytes
-// follow (*size says which).
-enum class HeaderPart { kFirstChunkSize, kContinuationLength, kV2SizeWidth };
+// follow (*size says which); kContinuationDataSize: the first message made
+// a continuation message whose data size says 0 while the 16 bytes after
+// it still say a chunk of 4261412184 bytes (libhdf5 decodes them anyway;
+// the return value is then the message's byte).
+enum class HeaderPart { kFirstChunkSize, kContinuationLength, kV2SizeWidth, kContinuationDataSize };
 
 inline std::string file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -68,6 +71,10 @@ inline int64_t corrupt_object_header(const std::string& path, uint64_t header, H
     b[m + 1] = 0;
     for (int i = 0; i < 8; ++i) b[m + 16 + i] = static_cast<char>((kHugeChunk >> (8 * i)) & 0xff);
     chunk = static_cast<int64_t>(u64_at(b, m + 8));
+    if (part == HeaderPart::kContinuationDataSize) {
+      b[m + 2] = b[m + 3] = 0;
+      chunk = static_cast<int64_t>(m);
+    }
   }
   std::ofstream(path, std::ios::binary | std::ios::trunc) << b;
   return chunk;

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <map>
 
 #include "../support/corrupt_global_heap.h"
 #include "../support/corrupt_object_header.h"
@@ -208,6 +209,35 @@ TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
+// Python that writes a small scores file at `path` (h5py puts its
+// attributes in the root's version 1 header: str ones as variable-length
+// strings), finds the version 1 attribute message named `name` and runs
+// `patch` on its bytes `b` with, in scope, m (the message's data), t (its
+// datatype) and at (its value), then writes it back; exit 1 if not found.
+std::string patch_attribute_script(const std::string& path, const std::string& name, const std::string& patch) {
+  return "import h5py, numpy as np, struct, sys\n"
+         "p = '" + path + "'\n"
+         "with h5py.File(p, 'w') as f:\n"
+         "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
+         "    f['lengths'] = np.array([6], 'i4')\n"
+         "    f.attrs['version'] = np.int32(1)\n"
+         "    f.attrs['vlm'] = 'synthetic'\n"
+         "    f.attrs['demos'] = 'demos.h5'\n"
+         "b = bytearray(open(p, 'rb').read())\n"
+         "pad = lambda x: (x + 7) // 8 * 8\n"
+         "nm = b'" + name + "\\0'\n"
+         "i = b.find(nm)\n"
+         "while i >= 0:\n"
+         "    m = i - 8  # the message's data: version, reserved, name/datatype/dataspace sizes; its 8-byte header before\n"
+         "    if m >= 8 and struct.unpack('<H', b[m - 8:m - 6])[0] == 12 and b[m] == 1:\n"
+         "        ns, ts, ss = struct.unpack('<HHH', b[m + 2:m + 8])\n"
+         "        t = m + 8 + pad(ns); at = t + pad(ts) + pad(ss)\n"
+         "        " + patch + "\n"
+         "        open(p, 'wb').write(b); sys.exit(0)\n"
+         "    i = b.find(nm, i + 1)\n"
+         "sys.exit(1)\n";
+}
+
 // The fuzzer's third: a string attribute whose size (length x the size
 // of a character, both in its attribute message) is huge: libhdf5
 // allocated and touched all of it (10 GB from a 10 KB file) before failing.
@@ -217,38 +247,19 @@ TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
 // first (data/hdf5/object_header_check.h).
 TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
   ig::toy::Scratch d("scores_vlen");
-  // h5py writes str attributes as variable-length strings, in the root's
-  // version 1 header (its continuation chunk). In the attribute message: the
-  // datatype (class 9; its base type, a character, sized at byte 12), then
-  // the data: the length (4), the heap address and index. The fuzzer's
-  // input had the base type's size at 1128726984 (x 9 characters = 10 GB).
-  for (const std::string part : {"length", "base", "name", "data", "bits"}) {
-    ASSERT_EQ(python("import h5py, numpy as np, struct, sys\n"
-                     "p = '" + (d / (part + ".h5")) + "'\n"
-                     "with h5py.File(p, 'w') as f:\n"
-                     "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
-                     "    f['lengths'] = np.array([6], 'i4')\n"
-                     "    f.attrs['version'] = np.int32(1)\n"
-                     "    f.attrs['vlm'] = 'synthetic'\n"
-                     "b = bytearray(open(p, 'rb').read())\n"
-                     "pad = lambda x: (x + 7) // 8 * 8\n"
-                     "nm = b'version\\0' if '" + part + "' in ('data', 'bits') else b'vlm\\0'\n"
-                     "i = b.find(nm)\n"
-                     "while i >= 0:\n"
-                     "    m = i - 8  # a version 1 attribute message's data; its 8-byte message header before it\n"
-                     "    if m >= 8 and struct.unpack('<H', b[m - 8:m - 6])[0] == 12 and b[m] == 1:\n"
-                     "        ns, ts, ss = struct.unpack('<HHH', b[m + 2:m + 8])\n"
-                     "        t = m + 8 + pad(ns); at = t + pad(ts) + pad(ss)\n"
-                     "        if '" + part + "' == 'length': b[at:at + 4] = struct.pack('<I', 4026531840)\n"
-                     "        elif '" + part + "' == 'base': b[t + 12:t + 16] = struct.pack('<I', 1128726984)\n"
-                     "        elif '" + part + "' == 'name': b[m + 2:m + 4] = struct.pack('<H', 60000)\n"
-                     "        elif '" + part + "' == 'data': b[t + 4:t + 8] = struct.pack('<I', 12)  # version's int32 made 12 bytes\n"
-                     "        else: b[t + 10:t + 12] = struct.pack('<H', 4000)  # its precision made 4000 bits\n"
-                     "        open(p, 'wb').write(b); sys.exit(0)\n"
-                     "    i = b.find(nm, i + 1)\n"
-                     "sys.exit(1)\n",
-                     d.path.string()),
-              0);
+  // In vlm's attribute message: the datatype (class 9; its base type, a
+  // character, sized at byte 12), then the value: the length (4), the heap
+  // address and index. The fuzzer's input had the base type's size at
+  // 1128726984 (x 9 characters = 10 GB).
+  const std::map<std::string, std::pair<std::string, std::string>> patches = {
+      {"length", {"vlm", "b[at:at + 4] = struct.pack('<I', 4026531840)"}},
+      {"base", {"vlm", "b[t + 12:t + 16] = struct.pack('<I', 1128726984)"}},
+      {"name", {"vlm", "b[m + 2:m + 4] = struct.pack('<H', 60000)"}},
+      {"data", {"version", "b[t + 4:t + 8] = struct.pack('<I', 12)  # version's int32 made 12 bytes"}},
+      {"bits", {"version", "b[t + 10:t + 12] = struct.pack('<H', 4000)  # its precision made 4000 bits"}}};
+  for (const auto& [part, patch] : patches) {
+    ASSERT_EQ(python(patch_attribute_script(d / (part + ".h5"), patch.first, patch.second), d.path.string()), 0)
+        << part;
     const std::string e = error_of([&] { ig::read_scores(d / (part + ".h5")); });
     if (part == "bits") {  // libhdf5 would convert 4000 bits of a 4-byte integer
       EXPECT_TRUE(has(e, "bits.h5: attribute version: corrupt attribute message at byte ")) << e;
@@ -274,26 +285,7 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
 // strlen (fuzz_scores: SEGV); it is "".
 TEST(ScoresFile, ANullVariableLengthStringIsEmptyNotACrash) {
   ig::toy::Scratch d("scores_null_str");
-  ASSERT_EQ(python("import h5py, numpy as np, struct, sys\n"
-                   "p = '" + (d / "n.h5") + "'\n"
-                   "with h5py.File(p, 'w') as f:\n"
-                   "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
-                   "    f['lengths'] = np.array([6], 'i4')\n"
-                   "    f.attrs['version'] = np.int32(1)\n"
-                   "    f.attrs['vlm'] = 'synthetic'\n"
-                   "    f.attrs['demos'] = 'demos.h5'\n"
-                   "b = bytearray(open(p, 'rb').read())\n"
-                   "pad = lambda x: (x + 7) // 8 * 8\n"
-                   "i = b.find(b'vlm\\0')\n"
-                   "while i >= 0:\n"
-                   "    m = i - 8  # a version 1 attribute message's data\n"
-                   "    if m >= 8 and struct.unpack('<H', b[m - 8:m - 6])[0] == 12 and b[m] == 1:\n"
-                   "        ns, ts, ss = struct.unpack('<HHH', b[m + 2:m + 8])\n"
-                   "        at = m + 8 + pad(ns) + pad(ts) + pad(ss)\n"
-                   "        b[at + 4:at + 12] = bytes(8)  # the value's heap address\n"
-                   "        open(p, 'wb').write(b); sys.exit(0)\n"
-                   "    i = b.find(b'vlm\\0', i + 1)\n"
-                   "sys.exit(1)\n",
+  ASSERT_EQ(python(patch_attribute_script(d / "n.h5", "vlm", "b[at + 4:at + 12] = bytes(8)  # the value's heap address"),
                    d.path.string()),
             0);
   const ig::Scores s = ig::read_scores(d / "n.h5");

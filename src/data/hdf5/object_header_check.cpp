@@ -99,7 +99,16 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
       m.at = start + p;
       m.data = &buf[p + head];
       if (!visit(m)) return true;
-      if (m.type == kContinuationMessage && m.size >= sizes.address + sizes.length) {
+      if (m.type == kContinuationMessage && m.size < sizes.address + sizes.length) {
+        // libhdf5 decodes the chunk's address and length whatever the
+        // message's size says, from the bytes after it (fuzz_demo_h5: a
+        // size-0 continuation, then a 171 GB chunk allocated)
+        fail(path, field,
+             "corrupt object header at byte " + std::to_string(header) + ": the continuation message at byte " +
+                 std::to_string(m.at) + " has " + std::to_string(m.size) + " bytes of data, not " +
+                 std::to_string(sizes.address + sizes.length));
+      }
+      if (m.type == kContinuationMessage) {
         const uint64_t at = decode(m.data, sizes.address), length = decode(m.data + sizes.address, sizes.length);
         if (undefined(at, sizes.address)) {
         } else if (v1) {
@@ -170,23 +179,21 @@ void check_root_object_header(const std::string& path) {
   check_object_header(bytes, sizes, sizes.base + root, path, "/");
 }
 
-void check_child_object_header(hid_t loc, const std::string& name) {
-  H5L_info_t link;
-  if (H5Lget_info(loc, name.c_str(), &link, H5P_DEFAULT) < 0) {
-    H5Eclear2(H5E_DEFAULT);
-    return;  // the open that follows reports it
-  }
-  if (link.type != H5L_TYPE_HARD) return;
+namespace {
+
+// The bytes and format sizes of the file `loc` is in (kept as last_file());
+// null where they cannot be read or the sizes are not ones libhdf5 takes.
+const Last* file_of(hid_t loc) {
   const ssize_t n = H5Fget_name(loc, nullptr, 0);
-  if (n <= 0) return;
+  if (n <= 0) return nullptr;
   std::string path(static_cast<size_t>(n), '\0');
   H5Fget_name(loc, path.data(), path.size() + 1);
   Last& last = last_file();
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) return;
+  if (ec) return nullptr;
   const fs::file_time_type time = fs::last_write_time(path, ec);
-  if (ec) return;
+  if (ec) return nullptr;
   if (!last.bytes || last.path != path || last.size != size || last.time != time) {
     last.path = path;
     last.size = size;
@@ -199,11 +206,27 @@ void check_child_object_header(hid_t loc, const std::string& name) {
       H5Fclose(file);
     }
   }
-  FileBytes& bytes = *last.bytes;
   const FormatSizes& sizes = last.sizes;
-  if (!bytes.ok() || sizes.address < 2 || sizes.address > 8 || sizes.length < 2 || sizes.length > 8) return;
+  if (!last.bytes->ok() || sizes.address < 2 || sizes.address > 8 || sizes.length < 2 || sizes.length > 8)
+    return nullptr;
+  return &last;
+}
+
+}  // namespace
+
+void check_child_object_header(hid_t loc, const std::string& name) {
+  H5L_info_t link;
+  if (H5Lget_info(loc, name.c_str(), &link, H5P_DEFAULT) < 0) {
+    H5Eclear2(H5E_DEFAULT);
+    return;  // the open that follows reports it
+  }
+  if (link.type != H5L_TYPE_HARD) return;
+  const Last* file = file_of(loc);
+  if (!file) return;
+  FileBytes& bytes = *file->bytes;
+  const FormatSizes& sizes = file->sizes;
   if (link.u.address > bytes.size() || sizes.base > bytes.size() - link.u.address) return;
-  check_object_header(bytes, sizes, sizes.base + link.u.address, path, name);
+  check_object_header(bytes, sizes, sizes.base + link.u.address, file->path, name);
 }
 
 }  // namespace ig::h5
@@ -243,14 +266,10 @@ void check_attributes(hid_t owner, const std::string& path) {
     H5Eclear2(H5E_DEFAULT);
     return;
   }
-  FormatSizes sizes;
-  const hid_t file = H5Iget_file_id(owner);
-  if (file >= 0) {
-    sizes = format_sizes(file);
-    H5Fclose(file);
-  }
-  FileBytes bytes(path);
-  if (!bytes.ok() || sizes.address < 2 || sizes.address > 8 || sizes.length < 2 || sizes.length > 8) return;
+  const Last* file = file_of(owner);
+  if (!file) return;
+  FileBytes& bytes = *file->bytes;
+  const FormatSizes& sizes = file->sizes;
   for_each_message(bytes, sizes, sizes.base + info.addr, path, "attributes", [&](const HeaderMessage& m) {
     // An attribute message: version 1-3, flags (2, 3: bit 0 a shared
     // datatype), the sizes of the name (with its NUL), datatype and
