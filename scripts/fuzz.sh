@@ -87,6 +87,9 @@ for h in "${HARNESSES[@]}"; do
   exe=$BUILD/fuzz/$h
   [ -x "$exe" ] || { echo "fuzz: $exe not built" >&2; status=1; continue; }
   mkdir -p "$FIND/$h"
+  # findings are this run's only: a finding kept from an earlier run (its
+  # input) is not counted again
+  stamp=$(mktemp); touch "$stamp"
   log=$BUILD/fuzz-$h.log
   echo "fuzz: $h for ${SECONDS_EACH}s" >&2
   # -timeout: an input taking over 10 s is a hang finding; -rss_limit_mb: a
@@ -104,7 +107,8 @@ for h in "${HARNESSES[@]}"; do
   cov=$(echo "$last" | grep -o 'cov: [0-9]*' | grep -o '[0-9]*' || echo "?")
   ft=$(echo "$last" | grep -o 'ft: [0-9]*' | grep -o '[0-9]*' || echo "?")
   corp=$(echo "$last" | grep -o 'corp: [0-9]*' | grep -o '[0-9]*' || echo "?")
-  finds=$(find "$FIND/$h" -type f | wc -l)
+  finds=$(find "$FIND/$h" -type f -newer "$stamp" | wc -l)
+  rm -f "$stamp"
   [ "$finds" -eq 0 ] || status=1
   echo "| $h | $SECONDS_EACH | $execs | $rate | $cov | $ft | $corp | $finds |" >> "$REPORT"
 done
