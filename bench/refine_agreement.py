@@ -3,35 +3,26 @@
 # paraphrases whose own score argmax lies within 1 frame of f^c's argmax;
 # where it is at least a threshold, the key snaps to f^c's argmax if that is
 # within S cells, after the cell refinement. Same inputs as
-# bench/refine_readouts.py (whose helpers it loads).
+# bench/refine_readouts.py (helpers in bench/refine_lib.py).
 #   /usr/bin/python3 bench/refine_agreement.py TASK PREFIX SEEDS
-import sys, json, numpy as np, h5py
-import os
-exec(open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "refine_readouts.py")).read().split("task = sys.argv[1]")[0])
+import os, sys
+import numpy as np, h5py
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from refine_lib import fc_of, keys, refine, agreement, snap
 task=sys.argv[1]; d=os.environ.get("REFINE_DIR", "/work/g14")+f"/{task}"; pref=sys.argv[2]; seeds=[int(x) for x in sys.argv[3].split(",")]
 _, truth = keys(f"{d}/oracle.json")
 for p in ["low","medium","high"]:
     with h5py.File(f"{d}/scores_{p}.h5") as h:
         S=h["scores"][...]; Ls=h["lengths"][...]; tau=float(h.attrs["logit_scale"])
     fc = fc_of(S, Ls, tau)
-    agree=[]
-    for i in range(S.shape[0]):
-        am_m = S[i,:,:,:Ls[i]].argmax(2)  # [K,M]
-        g = fc[i].argmax(1)
-        agree.append((np.abs(am_m - g[:,None]) <= 1).mean(1))
-    agree=np.array(agree)
+    agree = agreement(S, Ls, fc)
     row={}
     for s in seeds:
         j, idx = keys(f"{d}/{pref}_{p}_s{s}.json"); T=j["parameters"]["normalised_length"]
         c = refine(fc, idx, T, 0, "all")
         for thr in [0.5, 0.7, 0.9]:
             for sc in [3, 5]:
-                out = c.copy()
-                for i,f in enumerate(fc):
-                    w = hw(f.shape[1], T)*sc
-                    for k in range(f.shape[0]):
-                        g=int(f[k].argmax())
-                        if agree[i,k] >= thr and abs(g-idx[i,k]) <= w: out[i,k]=g
+                out = snap(fc, c, T, sc, where=agree >= thr, reference=idx)  # the window around the unrefined key
                 row.setdefault(f"agree{thr}x{sc}",[]).append(np.abs(out-truth).mean())
         row.setdefault("cell",[]).append(np.abs(c-truth).mean()); row.setdefault("none",[]).append(np.abs(idx-truth).mean())
     print(p, "share agree>=0.7: %.2f" % (agree>=0.7).mean(), " ".join(f"{n}={np.mean(v):.2f}" for n,v in row.items()))

@@ -12,42 +12,10 @@
 # of the trajectory's peak); absGxS (only if f^c there >= G, window S
 # cells); cell+absGxS; glob xS (to the trajectory's f^c argmax if it lies
 # within S cells); cell+glob xS. DIR is $REFINE_DIR (default /work/g14).
-import json, math, os, sys
+import os, sys
 import numpy as np, h5py
-def fc_of(scores, lengths, tau):
-    N, K, M, T = scores.shape
-    out = []
-    for i in range(N):
-        L = lengths[i]
-        x = tau * scores[i, :, :, :L].astype(np.float64)
-        x -= x.max(axis=2, keepdims=True)
-        e = np.exp(x); e /= e.sum(axis=2, keepdims=True)
-        out.append(e.mean(axis=1))  # [K, L]
-    return out
-def keys(path):
-    j = json.load(open(path)); return j, np.array([[k["index"] for k in t["keys"]] for t in j["trajectories"]])
-def hw(L, T):
-    if T < 2 or L <= T: return 0
-    return math.ceil((L - 1) / (T - 1) / 2 - 1e-9)
-def refine(fc, idx, T, gate, kind, scale=1):
-    out = idx.copy()
-    for i, f in enumerate(fc):
-        K, L = f.shape; w = hw(L, T) * scale
-        for k in range(K):
-            key = min(max(idx[i, k], 0), L - 1); lo, hi = max(0, key - w), min(L - 1, key + w)
-            seg = f[k, lo:hi + 1]; best = lo + int(np.argmax(seg))
-            if f[k, best] <= f[k, key]: continue
-            if kind == "global":
-                g_ = int(np.argmax(f[k]))
-                if abs(g_ - key) <= w: out[i, k] = g_
-                continue
-            if kind == "mass": ok = seg.sum() >= gate
-            elif kind == "peakshare": ok = f[k, best] >= gate * f[k].max()
-            elif kind == "abs": ok = f[k, best] >= gate
-            elif kind == "mad": ok = (f[k, best] - f[k, key]) > gate * np.median(np.abs(np.diff(f[k])))
-            else: ok = True
-            if ok: out[i, k] = best
-    return out
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from refine_lib import fc_of, keys, refine
 task = sys.argv[1]; d = os.environ.get("REFINE_DIR", "/work/g14") + f"/{task}"; pref = sys.argv[2] if len(sys.argv) > 2 else "ig"; seeds = [int(x) for x in (sys.argv[3] if len(sys.argv) > 3 else "0,1").split(",")]
 _, truth = keys(f"{d}/oracle.json")
 for p in ["low", "medium", "high"]:

@@ -86,10 +86,10 @@ status=0
 for h in "${HARNESSES[@]}"; do
   exe=$BUILD/fuzz/$h
   [ -x "$exe" ] || { echo "fuzz: $exe not built" >&2; status=1; continue; }
-  mkdir -p "$FIND/$h"
-  # findings are this run's only: a finding kept from an earlier run (its
-  # input) is not counted again
-  stamp=$(mktemp); touch "$stamp"
+  # each run's findings in a folder of their own, so that inputs kept from
+  # an earlier run are not counted again
+  run_find=$FIND/$h/run-$(date -u +%Y%m%dT%H%M%S)-$$
+  mkdir -p "$run_find"
   log=$BUILD/fuzz-$h.log
   echo "fuzz: $h for ${SECONDS_EACH}s" >&2
   # -timeout: an input taking over 10 s is a hang finding; -rss_limit_mb: a
@@ -98,7 +98,7 @@ for h in "${HARNESSES[@]}"; do
   # stacks and scripts/lsan.supp's leak:H5F_open cannot match them.
   set +e
   ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=$ROOT/scripts/lsan.supp OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 nice "$exe" -max_total_time="$SECONDS_EACH" \
-    -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$FIND/$h/" \
+    -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$run_find/" \
     "$CORPUS/$h" > "$log" 2>&1
   set -e
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
@@ -107,8 +107,7 @@ for h in "${HARNESSES[@]}"; do
   cov=$(echo "$last" | grep -o 'cov: [0-9]*' | grep -o '[0-9]*' || echo "?")
   ft=$(echo "$last" | grep -o 'ft: [0-9]*' | grep -o '[0-9]*' || echo "?")
   corp=$(echo "$last" | grep -o 'corp: [0-9]*' | grep -o '[0-9]*' || echo "?")
-  finds=$(find "$FIND/$h" -type f -newer "$stamp" | wc -l)
-  rm -f "$stamp"
+  finds=$(find "$run_find" -type f | wc -l)
   [ "$finds" -eq 0 ] || status=1
   echo "| $h | $SECONDS_EACH | $execs | $rate | $cov | $ft | $corp | $finds |" >> "$REPORT"
 done

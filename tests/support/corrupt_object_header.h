@@ -44,8 +44,8 @@ inline int64_t root_object_header(const std::string& path) {
   return static_cast<int64_t>(u64_at(b, 64));
 }
 
-// Returns the byte where the corrupt chunk starts (the guard's message
-// names it), or -1 if `header` is not a version 1 header whose first
+// Returns the byte where the corrupt chunk starts (kContinuationDataSize:
+// where the continuation message is; the guard's message names it), or -1 if `header` is not a version 1 header whose first
 // message has 16 bytes of data.
 inline int64_t corrupt_object_header(const std::string& path, uint64_t header, HeaderPart part,
                                      uint64_t* size = nullptr) {

@@ -214,7 +214,7 @@ TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
 // strings), finds the version 1 attribute message named `name` and runs
 // `patch` on its bytes `b` with, in scope, m (the message's data), t (its
 // datatype) and at (its value), then writes it back; exit 1 if not found.
-std::string patch_attribute_script(const std::string& path, const std::string& name, const std::string& patch) {
+static std::string patch_attribute_script(const std::string& path, const std::string& name, const std::string& patch) {
   return "import h5py, numpy as np, struct, sys\n"
          "p = '" + path + "'\n"
          "with h5py.File(p, 'w') as f:\n"
@@ -257,7 +257,8 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
       {"name", {"vlm", "b[m + 2:m + 4] = struct.pack('<H', 60000)"}},
       {"data", {"version", "b[t + 4:t + 8] = struct.pack('<I', 12)  # version's int32 made 12 bytes"}},
       {"bits", {"version", "b[t + 10:t + 12] = struct.pack('<H', 4000)  # its precision made 4000 bits"}}};
-  for (const auto& [part, patch] : patches) {
+  for (const auto& [name, patch] : patches) {
+    const std::string part = name;  // a structured binding cannot be captured by the lambda below (C++17)
     ASSERT_EQ(python(patch_attribute_script(d / (part + ".h5"), patch.first, patch.second), d.path.string()), 0)
         << part;
     const std::string e = error_of([&] { ig::read_scores(d / (part + ".h5")); });

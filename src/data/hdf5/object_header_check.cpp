@@ -99,16 +99,15 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
       m.at = start + p;
       m.data = &buf[p + head];
       if (!visit(m)) return true;
-      if (m.type == kContinuationMessage && m.size < sizes.address + sizes.length) {
+      if (m.type == kContinuationMessage) {
         // libhdf5 decodes the chunk's address and length whatever the
         // message's size says, from the bytes after it (fuzz_demo_h5: a
         // size-0 continuation, then a 171 GB chunk allocated)
-        fail(path, field,
-             "corrupt object header at byte " + std::to_string(header) + ": the continuation message at byte " +
-                 std::to_string(m.at) + " has " + std::to_string(m.size) + " bytes of data, not " +
-                 std::to_string(sizes.address + sizes.length));
-      }
-      if (m.type == kContinuationMessage) {
+        if (m.size < sizes.address + sizes.length)
+          fail(path, field,
+               "corrupt object header at byte " + std::to_string(header) + ": the continuation message at byte " +
+                   std::to_string(m.at) + " has " + std::to_string(m.size) + " bytes of data, not " +
+                   std::to_string(sizes.address + sizes.length));
         const uint64_t at = decode(m.data, sizes.address), length = decode(m.data + sizes.address, sizes.length);
         if (undefined(at, sizes.address)) {
         } else if (v1) {

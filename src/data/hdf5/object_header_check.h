@@ -2,7 +2,8 @@
 // A guard for libhdf5 1.10's object header reader: it allocates a header
 // chunk's size, as the file gives it, before it reads the chunk, so a
 // corrupt size (a v1 header's first chunk, a continuation message's
-// length, a v2 header's first chunk) is a request for up to 4 GiB (2^64
+// length, a v2 header's first chunk; the length libhdf5 decodes from past
+// a continuation message too short to hold one) is a request for up to 4 GiB (2^64
 // bytes for a continuation) before the error it then reports. libFuzzer
 // stops there as out of memory; a machine without overcommit, or under a
 // memory limit, would too. So the chunks are checked against the file's
@@ -31,7 +32,9 @@ struct HeaderMessage {
 // Calls visit for every message of the object header (version 1, or 2:
 // "OHDR") at absolute byte `header` and of its continuation chunks, in file
 // order, until visit returns false. Throws ig::Error naming `path` and
-// `field` where a chunk runs past the end of the file. Returns false,
+// `field` where a chunk runs past the end of the file or a continuation
+// message is too short for the address and length libhdf5 decodes from it
+// regardless. Returns false,
 // visiting nothing, where there is no header of either version there.
 bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
                       const std::string& field, const std::function<bool(const HeaderMessage&)>& visit);
