@@ -182,7 +182,7 @@ Score evaluate(const TaskData& d, const Keys& k, double seconds) {
 // paper_variant), head=conv|mlp, length=own|interpolate, smooth=<σ_0 share>,
 // until=<share>, est=marginal|difference|consensus, li=<λ_i>, warm=<share>, dt=, dt2=, epochs=,
 // tau=<f^c logit scale>, refine=cell|none. "@tau<X>" is short for tau=X. Plain "infoground"
-// and "ksl-vlm-only" run the defaults.
+// and "ksl-vlm-only" run the defaults (the cell refinement included).
 struct MethodSpec {
   std::string method;
   ground::KslGroundOptions go;

@@ -1,8 +1,9 @@
 # Helpers of the offline refinement studies (issue 14, docs/ksl-net.md
 # "Refinement in the cell"): f^c from a scores file, keys files, and the
-# read-outs that move a trained key to an f^c peak. `cell` is what
-# `ground --refine cell` does (src/ground/), reimplemented here to try
-# variants without training again.
+# read-outs that move a trained key to an f^c peak, reimplemented here to
+# try variants without training again. `refine_ordered` is what `ground
+# --refine cell` does since 2026-12-17 (src/ground/ksl/key_refinement.cpp);
+# `refine(..., "all")` is its first form, each key moved alone.
 import math
 import json
 import numpy as np
@@ -59,4 +60,19 @@ def snap(fc, idx, T, width, where=None, reference=None):
             g = int(f[k].argmax())
             if (where is None or where[i, k]) and abs(g - ref[i, k]) <= w:
                 out[i, k] = g
+    return out
+def refine_ordered(fc, idx, T):
+    """The cell refinement, keeping the keys' order: concept k's window is
+    also bounded below by concept k-1's refined key and above by concept
+    k+1's unrefined one, so keys in order stay in order."""
+    out = idx.copy()
+    for i, f in enumerate(fc):
+        K, L = f.shape; w = hw(L, T)
+        for k in range(K):
+            key = min(max(idx[i, k], 0), L - 1)
+            lo, hi = max(0, key - w), min(L - 1, key + w)
+            if k > 0: lo = max(lo, min(out[i, k - 1], key))
+            if k + 1 < K: hi = min(hi, max(idx[i, k + 1], key))
+            seg = f[k, lo:hi + 1]; best = lo + int(np.argmax(seg))
+            if f[k, best] > f[k, key]: out[i, k] = best
     return out

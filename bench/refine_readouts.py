@@ -7,7 +7,7 @@
 # PREFIX_<preset>_s<seed>.json (`ground --method infoground --refine none
 # --seed S`) for presets low, medium, high.
 #   /usr/bin/python3 bench/refine_readouts.py TASK [PREFIX [SEEDS [PRESET]]]
-# Read-outs: none; cell (what --refine cell does: the f^c maximum within
+# Read-outs: none; cell (--refine cell's first form: the f^c maximum within
 # the key's normalised frame); peakX (cell, only if that f^c is at least X
 # of the trajectory's peak); absGxS (only if f^c there >= G, window S
 # cells); cell+absGxS; glob xS (to the trajectory's f^c argmax if it lies

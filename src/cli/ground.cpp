@@ -19,7 +19,7 @@ namespace {
 
 struct GroundArgs {
   std::string demos, concepts, scores, method = "infoground", out, length = "interpolate";
-  std::string head = "mlp", info_estimator = "marginal", refine = "none";
+  std::string head = "mlp", info_estimator = "marginal", refine = "auto";
   bool paper = false;
   ig::ground::KslTrainOptions train;
   ig::BaselineOptions baseline;
@@ -146,9 +146,9 @@ void setup(CLI::App& app) {
                   "share of the epochs at the start that fit p to f^c alone (cross-entropy; 0: off, the paper)")
       ->capture_default_str();
   sub->add_option("--refine", a->refine,
-                  "after inference: none, cell (each key moves to the f^c peak within the own frames its "
-                  "normalised frame spans; helps at low VLM noise, costs a little at medium and high), or auto "
-                  "(cell with --length interpolate, else none)")
+                  "after inference: none (the paper), cell (each key moves to the f^c peak within the own "
+                  "frames its normalised frame spans, keeping the concepts' order; halves the low-noise error), "
+                  "or auto (cell with --length interpolate, else none)")
       ->capture_default_str();
   sub->add_flag("--paper", a->paper,
                 "the paper's exact form: mlp head, interpolate, no f^c smoothing, marginal boost, no refinement "

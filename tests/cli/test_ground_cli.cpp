@@ -97,7 +97,8 @@ TEST_F(GroundCli, VlmOnlyAblationAndBaselineDispatch) {
 }
 
 // --refine cell trains the same network (same seed) and then moves each key
-// at most half a normalised frame's span, to where f^c is higher.
+// at most half a normalised frame's span, to where f^c is higher, never past
+// its neighbours.
 TEST_F(GroundCli, RefineMovesKeysOnlyInsideTheirNormalisedFrame) {
   const std::string args = "--method infoground --epochs 3 --batch 4 --seed 2 --out ";
   ASSERT_EQ(run(ground("--refine none " + args + p("plain.json"))).code, 0);
@@ -107,9 +108,15 @@ TEST_F(GroundCli, RefineMovesKeysOnlyInsideTheirNormalisedFrame) {
   EXPECT_EQ(a.parameters["training"]["final_loss"], b.parameters["training"]["final_loss"]);
   EXPECT_EQ(b.parameters["variant"]["refine"], "cell");
   EXPECT_EQ(a.parameters["variant"]["refine"], "none");
-  // the default is none
+  // the default is auto: the cell refinement when interpolating
   ASSERT_EQ(run(ground(args + p("default.json"))).code, 0);
-  EXPECT_EQ(ig::read_keys(p("default.json")).parameters["variant"]["refine"], "none");
+  EXPECT_EQ(ig::read_keys(p("default.json")).parameters["variant"]["refine"], "cell");
+  // ... which keeps the keys of every trajectory in the concepts' order where
+  // the unrefined ones were
+  for (int64_t i = 0; i < a.N(); ++i)
+    for (int64_t k = 1; k < a.K(); ++k)
+      if (a.trajectories[i].keys[k - 1].index <= a.trajectories[i].keys[k].index)
+        EXPECT_LE(b.trajectories[i].keys[k - 1].index, b.trajectories[i].keys[k].index) << i << " " << k;
   EXPECT_FALSE(b.parameters["variant"]["paper_exact"].get<bool>());
   const int64_t T = b.parameters["normalised_length"];
   int moved = 0;

@@ -33,17 +33,17 @@ TEST(KeyRefinement, HalfWidthIsHalfTheSpanOfANormalisedFrameRoundedUp) {
 TEST(KeyRefinement, KeysMoveToTheFcPeakWithinTheSpanAndNoFurther) {
   // trajectory 0: 21 frames at T = 11, half-width 1
   //   concept 0: peak at 6, key 5 -> 6
-  //   concept 1: a higher peak at 9, key 5: outside 4..6, so the best inside (4) wins
-  //   concept 2: flat: the key stays
+  //   concept 1: a higher peak at 15, key 12: outside 11..13, so the best inside (11) wins
+  //   concept 2: flat: the key 17 stays
   std::vector<float> c0(21, 0.1f), c1(21, 0.1f), c2(21, 1.0f);
   c0[6] = 2.0f;
-  c1[9] = 5.0f;
-  c1[4] = 0.3f;
+  c1[15] = 5.0f;
+  c1[11] = 0.3f;
   // trajectory 1: the shortest (11 frames): never moves
   std::vector<float> d0(11, 0.1f);
   d0[4] = 3.0f;
-  const auto out = refine_keys_in_cell({rows({c0, c1, c2}), rows({d0})}, {{5, 5, 5}, {3}}, 11);
-  EXPECT_EQ(out[0], (std::vector<int64_t>{6, 4, 5}));
+  const auto out = refine_keys_in_cell({rows({c0, c1, c2}), rows({d0})}, {{5, 12, 17}, {3}}, 11);
+  EXPECT_EQ(out[0], (std::vector<int64_t>{6, 11, 17}));
   EXPECT_EQ(out[1], (std::vector<int64_t>{3}));
 }
 
@@ -53,6 +53,28 @@ TEST(KeyRefinement, EqualPeaksGoToTheEarliestAndKeysAtTheEdgesStayInside) {
   b[40] = 1.0f;        // key 39 near the end: the window is clipped at 40
   const auto out = refine_keys_in_cell({rows({a, b})}, {{2, 39}}, 11);
   EXPECT_EQ(out[0], (std::vector<int64_t>{1, 40}));
+}
+
+TEST(KeyRefinement, KeysInOrderStayInOrder) {
+  // 41 frames at T = 11, half-width 2; keys 10 and 11 (in order).
+  //   concept 0: its peak at 12 is past concept 1's key 11, so its window
+  //   is 8..11, where 11 (0.5) is the best -> 11
+  //   concept 1: its peak at 9 is before concept 0's refined key 11, so
+  //   its window is 11..13, all 0 -> stays 11
+  // Each moved alone they would swap (12, 9).
+  std::vector<float> a(41, 0.0f), b(41, 0.0f);
+  a[12] = 1.0f;
+  a[11] = 0.5f;
+  b[9] = 1.0f;
+  EXPECT_EQ(refine_keys_in_cell({rows({a, b})}, {{10, 11}}, 11)[0], (std::vector<int64_t>{11, 11}));
+  // keys already out of order (12, then 10) move apart no further: concept
+  // 0 not above 12 (its peak at 13), concept 1 not below 10 (its peak at 9);
+  // towards each other they may (concept 1's 0.5 at 11 -> 11)
+  std::vector<float> c(41, 0.0f), d(41, 0.0f);
+  c[13] = 1.0f;
+  d[9] = 1.0f;
+  d[11] = 0.5f;
+  EXPECT_EQ(refine_keys_in_cell({rows({c, d})}, {{12, 10}}, 11)[0], (std::vector<int64_t>{12, 11}));
 }
 
 TEST(KeyRefinement, MismatchedInputsAreAnError) {

@@ -116,11 +116,12 @@ struct KslGroundOptions {
   LengthStrategy length = LengthStrategy::Interpolate;
   bool own_length = false;  // no length normalisation (needs the conv head)
   // After inference, move each key to the highest f^c within the span of
-  // its normalised frame (key_refinement.h); needs interpolation. Off by
-  // default: it halves the low-noise error but at the default 200 epochs
-  // costs 0.13-0.18 frames at medium and high noise (docs/ksl-net.md,
-  // "Refinement in the cell").
-  bool refine_in_cell = false;
+  // its normalised frame, keeping the keys' order (key_refinement.h); needs
+  // interpolation (a caller choosing another length mode turns it off). On
+  // by default: at 200 epochs, paired over training seeds, it took 0.27-0.39
+  // frames off the low-noise cube cells and changed medium and high by
+  // -0.06 to +0.06 (docs/ksl-net.md, "Refinement in the cell").
+  bool refine_in_cell = true;
   // Where training saves its state to continue after a kill (empty: none),
   // and what identifies the inputs (their digests) in the saved job.
   std::string resume_dir;
