@@ -107,7 +107,9 @@ TEST_F(GroundCli, RefineMovesKeysOnlyInsideTheirNormalisedFrame) {
   const ig::Keys a = ig::read_keys(p("plain.json")), b = ig::read_keys(p("refined.json"));
   EXPECT_EQ(a.parameters["training"]["final_loss"], b.parameters["training"]["final_loss"]);
   EXPECT_EQ(b.parameters["variant"]["refine"], "cell");
+  EXPECT_EQ(b.parameters["inference"], "round(soft index), then the f^c peak within its cell, keeping the concepts' order");
   EXPECT_EQ(a.parameters["variant"]["refine"], "none");
+  EXPECT_EQ(a.parameters["inference"], "round(soft index)");
   // the default is auto: the cell refinement when interpolating
   ASSERT_EQ(run(ground(args + p("default.json"))).code, 0);
   EXPECT_EQ(ig::read_keys(p("default.json")).parameters["variant"]["refine"], "cell");

@@ -306,7 +306,10 @@ Keys ground_ksl(const std::string& method, const GroundingInput& in, const KslGr
                             !go.own_length && go.length == LengthStrategy::Interpolate && !go.refine_in_cell}}},
       {"concept_embedding", data.one_hot_concepts ? "one-hot" : "mean text embedding"},
       {"image_embeddings", in.scores->has_embeddings()},
-      {"inference", go.refine_in_cell ? "round(soft index), then the f^c peak within its cell" : "round(soft index)"},
+      // "keeping the concepts' order" tells these keys from the first form's
+      // (before 2026-12-17), which moved each key alone
+      {"inference", go.refine_in_cell ? "round(soft index), then the f^c peak within its cell, keeping the concepts' order"
+                                      : "round(soft index)"},
       {"threads", ig::num_threads()},
   };
   std::optional<KslResume> resume;
