@@ -1,13 +1,15 @@
 # The refinement's effect paired by seed (issue 14, docs/ksl-net.md
 # "Refinement in the cell"): per task and preset, the MAE of the unrefined
-# keys (none), of the cell refinement read out from them (its first form, each key alone, and `--refine cell` now, keeping their order), and of a per-file
-# gate: where the file's paraphrases agree (the share of (trajectory,
+# keys (none), of the cell refinement read out from them (its first form,
+# each key alone, and `--refine cell` now, keeping their order), and of a
+# per-file gate: where the file's paraphrases agree (the share of (trajectory,
 # concept) pairs in which at least AGREE of the paraphrases' own argmaxes lie
 # within a frame of f^c's argmax is at least GATE), the VLM is taken to be
 # precise and each key moves, after the cell, to f^c's argmax if that lies
 # within W cells of the refined key; elsewhere the cell alone. (The
 # thresholds were picked after bench/refine_agreement.py on the same kind
-# of data: exploratory.) Differences are paired by training seed (mean +- standard error).
+# of data: exploratory.) Differences are paired by training seed (mean +-
+# standard error).
 # Ordered cell: the cell refinement bounded by the neighbouring concepts'
 # keys (refine_lib.refine_ordered). Order violations: trajectories per seed
 # whose keys are out of order.

@@ -26,8 +26,8 @@ std::vector<std::vector<int64_t>> refine_keys_in_cell(const std::vector<Array<fl
       int64_t lo = std::max<int64_t>(0, key - w), hi = std::min<int64_t>(L - 1, key + w);
       // Keys in order stay in order: not below the previous concept's
       // refined key, not above the next one's unrefined key (moving each
-      // key alone put 17 % of the trajectories out of order at medium noise,
-      // docs/ksl-net.md); a window always keeps the key itself.
+      // key alone put 10-34 % of the trajectories out of order at medium
+      // noise, docs/ksl-net.md); a window always keeps the key itself.
       if (k > 0) lo = std::max(lo, std::min(out[i][k - 1], key));
       if (k + 1 < K) hi = std::min(hi, std::max(std::clamp<int64_t>(index[i][k + 1], 0, L - 1), key));
       int64_t best = key;

@@ -118,9 +118,10 @@ struct KslGroundOptions {
   // After inference, move each key to the highest f^c within the span of
   // its normalised frame, keeping the keys' order (key_refinement.h); needs
   // interpolation (a caller choosing another length mode turns it off). On
-  // by default: at 200 epochs, paired over training seeds, it took 0.27-0.39
-  // frames off the low-noise cube cells and changed medium and high by
-  // -0.06 to +0.06 (docs/ksl-net.md, "Refinement in the cell").
+  // by default: at 200 epochs, paired over 3 training seeds, it took 0.26
+  // and 0.33 frames off the low-noise cube cells and changed the medium and
+  // high cells of the four tasks by -0.09 to +0.09 (docs/ksl-net.md,
+  // "Refinement in the cell").
   bool refine_in_cell = true;
   // Where training saves its state to continue after a kill (empty: none),
   // and what identifies the inputs (their digests) in the saved job.
