@@ -103,27 +103,10 @@ void write_num_attr(H5::H5File& f, const std::string& name, const H5::PredType& 
 
 bool has_attr(const H5::H5File& f, const std::string& name) { return f.attrExists(name); }
 
+// After open_h5's check_attributes and the caller's check_global_heaps.
 std::string read_str_attr(const H5::H5File& f, const std::string& name, const std::string& fallback,
                           const std::string& where) {
-  if (!has_attr(f, name)) return fallback;
-  H5::Attribute a = f.openAttribute(name);
-  if (a.getTypeClass() != H5T_STRING) fail(where, "attribute " + name, "expected a string");
-  std::string v;
-  const H5::StrType type = a.getStrType();
-  if (type.isVariableStr()) {
-    // Through the C API: HDF5's C++ Attribute::read hands the pointer
-    // H5Aread gives to strlen, and a zero-length value gives a null one
-    // (fuzz_scores: SEGV). Null is the empty string.
-    char* p = nullptr;
-    if (H5Aread(a.getId(), type.getId(), &p) < 0) fail(where, "attribute " + name, "cannot read");
-    if (p != nullptr) v = p;
-    H5free_memory(p);
-  } else {
-    a.read(type, v);
-  }
-  // Fixed-length strings may carry NUL padding.
-  v.erase(std::find(v.begin(), v.end(), '\0'), v.end());
-  return v;
+  return h5::read_string_attribute_unchecked(f.getId(), name, where).value_or(fallback);
 }
 
 double read_num_attr(const H5::H5File& f, const std::string& name, double fallback, const std::string& where) {

@@ -329,6 +329,69 @@ TEST(DemoFile, RejectsRealBrokenFiles) {
   }
 }
 
+// One reader of string attributes serves the demo files and the scores
+// files (data/hdf5/h5_io.h): absent is nullopt, fixed-length values lose
+// their NUL padding, UTF-8 values (h5py's) read as they are, and a null
+// variable-length value (what H5Awrite stores
+// for a null pointer, and what a zeroed heap address reads as) is "".
+TEST(DemoFile, StringAttributesReadAbsentPaddedAndNullValues) {
+  TempDir dir("strattr");
+  const std::string path = dir / "s.h5";
+  auto lock = ig::h5_lock();
+  {
+    ig::h5::Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+    ig::h5::Handle space(H5Screate(H5S_SCALAR));
+    ig::h5::Handle fixed(H5Tcopy(H5T_C_S1));
+    H5Tset_size(fixed.get(), 6);
+    ig::h5::Handle a(H5Acreate2(f.get(), "padded", fixed.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+    ASSERT_GE(H5Awrite(a.get(), fixed.get(), "ab\0\0\0\0"), 0);
+    ig::h5::Handle vlen(H5Tcopy(H5T_C_S1));
+    H5Tset_size(vlen.get(), H5T_VARIABLE);
+    ig::h5::Handle b(H5Acreate2(f.get(), "null", vlen.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+    const char* null_value = nullptr;
+    ASSERT_GE(H5Awrite(b.get(), vlen.get(), &null_value), 0);
+    ig::h5::Handle utf8(H5Tcopy(vlen.get()));  // what h5py writes for a str
+    H5Tset_cset(utf8.get(), H5T_CSET_UTF8);
+    ig::h5::Handle u(H5Acreate2(f.get(), "utf8", utf8.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+    const char* word = "gr\xc3\xbc\xc3\x9f";
+    ASSERT_GE(H5Awrite(u.get(), utf8.get(), &word), 0);
+    ig::h5::Handle c(H5Acreate2(f.get(), "number", H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT));
+    const int64_t one = 1;
+    ASSERT_GE(H5Awrite(c.get(), H5T_NATIVE_INT64, &one), 0);
+  }
+  ig::h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  EXPECT_FALSE(ig::h5::read_string_attribute_unchecked(f.get(), "absent", path).has_value());
+  EXPECT_EQ(ig::h5::read_string_attribute_unchecked(f.get(), "padded", path).value_or("?"), "ab");
+  EXPECT_EQ(ig::h5::read_string_attribute_unchecked(f.get(), "null", path).value_or("?"), "");
+  EXPECT_EQ(ig::h5::read_string_attribute(f.get(), "null", path), "");
+  EXPECT_EQ(ig::h5::read_string_attribute(f.get(), "utf8", path), "gr\xc3\xbc\xc3\x9f");
+  EXPECT_EQ(ig::h5::read_string_attribute(f.get(), "absent", path), "");
+  const std::string msg = error_of([&] { ig::h5::read_string_attribute(f.get(), "number", path); });
+  EXPECT_TRUE(has(msg, path + ": attribute number: expected one string")) << msg;
+}
+
+// A null pair id in the .h5 is "", so beside a .json that names one it is the
+// one-line "different runs" error, not "cannot read".
+TEST(DemoFile, ANullPairIdIsTheDifferentRunsError) {
+  TempDir dir("nullpair");
+  write_file(dir / "t.h5", {ig::test::synthetic_episode(0, 5)});
+  {
+    auto lock = ig::h5_lock();
+    ig::h5::Handle f(H5Fopen((dir / "t.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    ASSERT_GE(H5Adelete(f.get(), "pair_id"), 0);
+    ig::h5::Handle space(H5Screate(H5S_SCALAR));
+    ig::h5::Handle vlen(H5Tcopy(H5T_C_S1));
+    H5Tset_size(vlen.get(), H5T_VARIABLE);
+    ig::h5::Handle a(H5Acreate2(f.get(), "pair_id", vlen.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+    const char* null_value = nullptr;
+    ASSERT_GE(H5Awrite(a.get(), vlen.get(), &null_value), 0);
+  }
+  const std::string msg = error_of([&] { ig::DemoReader r(dir / "t.h5"); });
+  EXPECT_TRUE(has(msg, "pair_id: is '")) << msg;
+  EXPECT_TRUE(has(msg, dir / "t.h5" + " has '': the .h5 and .json come from different runs")) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
 // The pair id is a variable-length string: a corrupt global heap under it
 // is one line, not libhdf5 spinning for ever (data/hdf5/global_heap_check.h).
 TEST(DemoFile, ACorruptGlobalHeapIsAnErrorNotAHang) {

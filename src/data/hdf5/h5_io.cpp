@@ -278,27 +278,29 @@ void write_string_attribute(hid_t loc, const std::string& name, const std::strin
   if (!attr.valid() || H5Awrite(attr.get(), type.get(), &p) < 0) fail_h5(file, name, "cannot write attribute");
 }
 
-std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& file) {
-  check_attributes(loc, file);  // before libhdf5 decodes them (data/hdf5/object_header_check.h)
+std::optional<std::string> read_string_attribute_unchecked(hid_t loc, const std::string& name,
+                                                           const std::string& file) {
   if (H5Aexists(loc, name.c_str()) <= 0) {
     H5Eclear2(H5E_DEFAULT);
-    return "";
+    return std::nullopt;
   }
   Handle attr(H5Aopen(loc, name.c_str(), H5P_DEFAULT));
   Handle type(H5Aget_type(attr.get()));
   Handle space(H5Aget_space(attr.get()));
   if (!attr.valid() || H5Tget_class(type.get()) != H5T_STRING || H5Sget_simple_extent_npoints(space.get()) != 1)
     fail(file, "attribute " + name, "expected one string");
+  // Read in the file's character set: h5py writes UTF-8, and libhdf5 has no
+  // conversion from it to ASCII ("no appropriate function for conversion path").
+  const H5T_cset_t cset = H5Tget_cset(type.get());
   if (H5Tis_variable_str(type.get()) > 0) {
-    // The value lives in a global heap collection; a corrupt one would make
-    // H5Aread spin for ever (data/hdf5/global_heap_check.h).
-    Handle owner(H5Iget_file_id(attr.get()));
-    if (owner.valid()) check_global_heaps(owner.get(), file, "attribute " + name);
     Handle mem(H5Tcopy(H5T_C_S1));
     H5Tset_size(mem.get(), H5T_VARIABLE);
+    H5Tset_cset(mem.get(), cset);
     char* p = nullptr;
-    if (H5Aread(attr.get(), mem.get(), &p) < 0 || p == nullptr) fail_h5(file, "attribute " + name, "cannot read");
-    std::string v(p);
+    if (H5Aread(attr.get(), mem.get(), &p) < 0) fail_h5(file, "attribute " + name, "cannot read");
+    // A zero-length value can come back as a null pointer (fuzz_scores found
+    // the C++ API handing it to strlen): it is the empty string.
+    std::string v = p != nullptr ? std::string(p) : std::string();
     H5free_memory(p);
     return v;
   }
@@ -307,9 +309,26 @@ std::string read_string_attribute(hid_t loc, const std::string& name, const std:
   std::string v(n, '\0');
   Handle mem(H5Tcopy(H5T_C_S1));
   H5Tset_size(mem.get(), n);
+  H5Tset_cset(mem.get(), cset);
   if (H5Aread(attr.get(), mem.get(), v.data()) < 0) fail_h5(file, "attribute " + name, "cannot read");
-  v.erase(std::find(v.begin(), v.end(), '\0'), v.end());
+  v.erase(std::find(v.begin(), v.end(), '\0'), v.end());  // fixed-length strings may carry NUL padding
   return v;
+}
+
+std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& file) {
+  check_attributes(loc, file);  // before libhdf5 decodes them (data/hdf5/object_header_check.h)
+  if (H5Aexists(loc, name.c_str()) > 0) {
+    // A variable-length value lives in a global heap collection; a corrupt
+    // one would make H5Aread spin for ever (data/hdf5/global_heap_check.h).
+    Handle attr(H5Aopen(loc, name.c_str(), H5P_DEFAULT));
+    Handle type(H5Aget_type(attr.get()));
+    if (type.valid() && H5Tis_variable_str(type.get()) > 0) {
+      Handle owner(H5Iget_file_id(attr.get()));
+      if (owner.valid()) check_global_heaps(owner.get(), file, "attribute " + name);
+    }
+  }
+  H5Eclear2(H5E_DEFAULT);
+  return read_string_attribute_unchecked(loc, name, file).value_or("");
 }
 
 int64_t storage_bytes(hid_t dataset) { return static_cast<int64_t>(H5Dget_storage_size(dataset)); }

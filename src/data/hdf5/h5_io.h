@@ -9,6 +9,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -101,7 +102,14 @@ void write_dataset(hid_t loc, const std::string& name, hid_t mem_type, hid_t fil
                    const DatasetOptions& opt = {});
 void write_int_attribute(hid_t loc, const std::string& name, int64_t value, const std::string& file);
 void write_string_attribute(hid_t loc, const std::string& name, const std::string& value, const std::string& file);
-// "" if absent; ig::Error if present but not a string.
+// The value of a string attribute: nullopt if absent, "" for a null
+// variable-length value, ig::Error if present but not one string. Runs none
+// of the byte checks, which walk the file: the caller has run
+// check_attributes on loc and, for variable-length values,
+// check_global_heaps on its file, once for all the attributes it reads.
+std::optional<std::string> read_string_attribute_unchecked(hid_t loc, const std::string& name,
+                                                           const std::string& file);
+// The same behind both checks, "" if absent: for a reader of one attribute.
 std::string read_string_attribute(hid_t loc, const std::string& name, const std::string& file);
 // Bytes the dataset occupies in the file (after compression).
 int64_t storage_bytes(hid_t dataset);
