@@ -65,7 +65,8 @@ json.dump(cfg, open(c + "/fuzz_hf_config/config.json", "w"))
 PY
 seed fuzz_concept_spec "$ROOT"/concepts/*.json
 seed fuzz_png "$FX"/clip/img*.png
-seed fuzz_torchscript "$FX/clip/tiny_vit.jit.pt"
+# a TorchScript module (OpenAI-style, tiny ViT) and a torch.save archive (the CoTPC reference weights)
+seed fuzz_torchscript "$FX/clip/tiny_vit.jit.pt" "$ROOT/tests/policy/fixtures/cotpc_reference.pt"
 mkdir -p "$CORPUS/fuzz_llm_reply" "$CORPUS/fuzz_bpe"
 printf '%s' 'Sure! ```json
 {"1": "Robotic arm is above the cube.", 2: '"'"'Gripper has grasped the cube'"'"', "3": "Cube is lifted",}

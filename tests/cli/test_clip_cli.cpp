@@ -219,6 +219,28 @@ TEST(ClipCli, TrainedOnFramesItScoresGroundsAndEvaluatesOtherDemos) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("--image-size"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "bad.safetensors"));
+
+  // Without --quiet, where progress lines go to stderr too: a refusal comes
+  // before any of them, so stderr is that one line.
+  auto loud = [&](const std::string& args) { return ig::test::run_program_split(args, (dir / "run").string()); };
+  // A checkpoint of another run (other epochs): refused before the frames load.
+  const std::string model_bytes = slurp(model);
+  r = loud("clip train --demos " + train + small + " --epochs 3 --out " + model);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(ig::test::line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("this checkpoint belongs to a run with other settings"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(model), model_bytes);
+  // Held-out demos of a task the caption generator does not know.
+  fs::create_directories(dir / "lift");
+  const std::string lift = (dir / "lift/t.h5").string();
+  fs::copy_file(held_out, lift);
+  nlohmann::json meta = nlohmann::json::parse(slurp(fs::path(held_out).replace_extension(".json")));
+  meta["env_info"]["env_id"] = "LiftCube-v0";
+  std::ofstream(dir / "lift/t.json") << meta.dump();
+  r = loud("clip eval --weights " + model + " --demos " + lift + " --every 4");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(ig::test::line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("t.h5: env_info.env_id: no caption generator for task 'LiftCube'"), std::string::npos) << r.err;
 }
 
 }  // namespace

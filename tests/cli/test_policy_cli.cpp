@@ -103,19 +103,25 @@ TEST_F(PolicyCli, KilledTrainingResumesToTheSameWeights) {
                            " --arch cotpc --schedule demo --steps 40 --batch 4 --checkpoint-every 5 --embed 32 "
                            "--layers 1 --heads 4 --context 20 --out ";
   ASSERT_EQ(std::system((std::string(IG_PROGRAM) + " " + args + p("whole") + " >/dev/null 2>&1").c_str()), 0);
-  // Start, SIGKILL once a checkpoint or two exist, then run the same command again.
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", (std::string("exec ") + IG_PROGRAM + " " + args + p("killed") + " >/dev/null 2>&1").c_str(),
-          nullptr);
-    _exit(127);
+  // SIGKILL early (the output claimed, no checkpoint yet) and again once a
+  // checkpoint or two exist, then run the same command again.
+  for (const std::string moment : {"early", "after checkpoint 10"}) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execl("/bin/sh", "sh", "-c",
+            (std::string("exec ") + IG_PROGRAM + " " + args + p("killed") + " >/dev/null 2>&1").c_str(), nullptr);
+      _exit(127);
+    }
+    const std::string mark = moment == "early" ? p(".killed.lock") : p("killed/checkpoint_000010.json");
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(mark) && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(fs::exists(mark) || moment == "early") << moment;
+    if (moment == "early") EXPECT_FALSE(fs::exists(p("killed/latest.json"))) << "not killed early";
   }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!fs::exists(p("killed/checkpoint_000010.json")) && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
   const auto steps_before = ig::policy::checkpoint_steps(p("killed"));
   ASSERT_FALSE(steps_before.empty());
   EXPECT_LT(steps_before.back(), 40) << "not killed mid-run";
@@ -183,9 +189,10 @@ TEST_F(PolicyCli, AKillBetweenACheckpointsFilesIsRepairedByTheSameCommand) {
   }
 }
 
-// SIGKILL after some batches of episodes (and once before any): the same
-// command continues after the saved batches and ends with the episodes of
-// an uninterrupted run; the saved state is gone afterwards.
+// SIGKILL after some batches of episodes (and once before any), and a
+// half-written temporary of the saved batches: the same command continues
+// after the saved batches and ends with the episodes of an uninterrupted
+// run; the saved state and the temporary are gone afterwards.
 TEST_F(PolicyCli, KilledEvalContinuesToTheSameEpisodes) {
   const std::string args = "policy eval --model " + p("m") + " --split unseen --episodes 10 --envs 2 --max-steps 60 --out ";
   ASSERT_EQ(run(args + p("whole.json")).code, 0);
@@ -216,9 +223,14 @@ TEST_F(PolicyCli, KilledEvalContinuesToTheSameEpisodes) {
     EXPECT_GE(saved(), after);
     EXPECT_EQ(saved() % 2, 0);
   }
+  // A kill while the saved batches were being rewritten leaves their
+  // temporary (the state itself is replaced by a rename): made by hand.
+  const std::string half = p("..killed.json.resume.json.tmp.99999");
+  std::ofstream(half) << "{\"results\": {\"episodes\": [";
   const auto r = run(args + out);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("policy eval: continuing after episode "), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(half));
   EXPECT_EQ(ig::read_json(out)["episodes"], ig::read_json(p("whole.json"))["episodes"]);
   EXPECT_FALSE(fs::exists(state));
 }

@@ -215,9 +215,10 @@ TEST(Reliability, FullDiskIsOneLineAndNoCrash) {
   for (const auto& n : left) EXPECT_EQ(n.find(kDemoName), std::string::npos) << n;  // no final file
 }
 
-// `ground` (KSL-Net training) killed before any state is saved and twice
-// after: the same command continues after the saved epochs and writes the
-// bytes of an uninterrupted run; its state is gone afterwards.
+// `ground` (KSL-Net training) killed before any state is saved, twice
+// after, and (by hand) while a state was being saved: the same command
+// continues after the epochs state.json names and writes the bytes of an
+// uninterrupted run; its state is gone afterwards.
 TEST(Reliability, GroundContinuesKslTrainingAfterSigkill) {
   GroundInputs in("ground_resume");
   const std::string args = in.ground(in / "keys.json", "--epochs 400");
@@ -239,9 +240,21 @@ TEST(Reliability, GroundContinuesKslTrainingAfterSigkill) {
     ASSERT_FALSE(fs::exists(in / "keys.json")) << "not killed mid-run (after " << after << " epochs)";
   }
   EXPECT_GE(saved(), 250);
+  // What a kill while the state is being saved leaves (the .pt is complete
+  // before state.json names it, each through a temporary and a rename),
+  // made by hand since a random kill seldom lands there: a half-written
+  // temporary of the next .pt, and the next .pt complete but not yet named.
+  const fs::path kept = in / ".keys.json.resume";
+  const int at = saved();
+  char next[64];
+  std::snprintf(next, sizeof next, "state_%06d.pt", at + 10);
+  const std::string named = ig::read_json(state).at("weights").get<std::string>();
+  fs::copy_file(kept / named, kept / next);
+  std::ofstream((kept / ("." + std::string(next) + ".tmp.99999")).string()) << slurp(kept / named).substr(0, 100);
   const CliRun r = in.run(args);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("ground: continuing KSL-Net training after epoch "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ground: continuing KSL-Net training after epoch " + std::to_string(at)), std::string::npos)
+      << r.out;
   EXPECT_EQ(slurp(in / "keys.json"), slurp(in / "ref.json"));
   EXPECT_FALSE(fs::exists(in / ".keys.json.resume"));
   // A saved state of another job (other epochs) is not used.
@@ -258,6 +271,38 @@ TEST(Reliability, GroundContinuesKslTrainingAfterSigkill) {
   const CliRun o = in.run(in.ground(in / "other.json", "--epochs 401"));
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_EQ(o.out.find("continuing"), std::string::npos) << o.out;
+}
+
+// `score --vlm synthetic` keeps no state (it takes seconds) and writes its
+// one file atomically: SIGKILL at growing delays, from the moment the output
+// is claimed to after the run would have finished; after each kill the output
+// is either absent or the whole file of an uninterrupted run, and the same
+// command then writes those bytes and leaves nothing hidden.
+TEST(Reliability, SyntheticScoreKilledAtAnyMomentLeavesNoHalfFile) {
+  GroundInputs in("score_kill");
+  const std::string ref = slurp(in / "scores.h5");
+  fs::create_directories(in / "run");
+  const std::string out = in / "run/s.h5";
+  int absent = 0, whole = 0;
+  for (int delay_ms = 0; delay_ms <= 30000 && whole == 0; delay_ms = delay_ms < 20 ? delay_ms + 5 : delay_ms * 2) {
+    const pid_t pid = in.start(in.score(out), in / "kill.err");
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    kill(pid, SIGKILL);
+    wait_exit(pid);
+    if (!fs::exists(out)) {
+      ++absent;
+      continue;
+    }
+    EXPECT_EQ(slurp(out), ref) << "after a kill at " << delay_ms << " ms";
+    ++whole;
+  }
+  EXPECT_GE(absent, 1);  // some kill landed before the rename
+  EXPECT_EQ(whole, 1);   // and a late one after it
+  fs::remove(out);
+  const CliRun r = in.run(in.score(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(out), ref);
+  EXPECT_EQ(in.names_in("run"), std::vector<std::string>{"s.h5"});
 }
 
 // SIGKILL at several moments: before anything is saved, after some parts,
@@ -298,6 +343,39 @@ TEST(Reliability, DemosGenerateResumesAfterSigkill) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(ws / ("run/" + kDemoName + ".h5")), ref_h5);
   EXPECT_EQ(slurp(ws / ("run/" + kDemoName + ".json")), ref_json);
+  EXPECT_EQ(ws.names_in("run"), (std::vector<std::string>{kDemoName + ".h5", kDemoName + ".json"}));
+}
+
+// SIGINT once a part is saved: exit 130 with one line, the resumable state
+// (job.json and the parts) kept and no final file; the same command then
+// resumes from it and ends with the bytes of an uninterrupted run.
+TEST(Reliability, DemosGenerateSigintKeepsTheStateItResumesFrom) {
+  Workspace ws("sigint_gen");
+  const std::string gen = "demos generate --task PickCube --num 14 --seed 12 --out ";
+  ASSERT_EQ(ws.run(gen + ws / "ref").code, 0);
+  const fs::path state = ws / ("run/." + kDemoName + ".h5.resume");
+  auto parts = [&] {
+    int n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(state, ec)) n += e.path().extension() == ".json" && e.path().filename() != "job.json";
+    return n;
+  };
+  const pid_t pid = ws.start(gen + ws / "run", ws / "int.err");
+  const bool reached = wait_for([&] { return parts() >= 1; });
+  kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit(pid), 130);
+  ASSERT_TRUE(reached);
+  const std::string e = slurp(ws / "int.err");
+  EXPECT_EQ(line_count(e), 1) << e;
+  EXPECT_NE(e.find("interrupted (SIGINT)"), std::string::npos) << e;
+  EXPECT_TRUE(fs::exists(state / "job.json"));
+  EXPECT_GE(parts(), 1);
+  EXPECT_FALSE(fs::exists(ws / ("run/" + kDemoName + ".h5")));
+  const CliRun r = ws.run(gen + ws / "run");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("resuming with 1"), std::string::npos) << r.err;  // 10 or more of 14 already made
+  for (const char* ext : {".h5", ".json"})
+    EXPECT_EQ(slurp(ws / ("run/" + kDemoName + ext)), slurp(ws / ("ref/" + kDemoName + ext))) << ext;
   EXPECT_EQ(ws.names_in("run"), (std::vector<std::string>{kDemoName + ".h5", kDemoName + ".json"}));
 }
 

@@ -7,6 +7,7 @@
 #include "clip/clip_scorer.h"
 #include "clip/training/training_set.h"
 #include "core/error.h"
+#include "captions/task_facts.h"
 #include "core/progress.h"
 #include "core/runtime.h"
 
@@ -95,6 +96,7 @@ std::vector<RetrievalScores> evaluate_retrieval(const RetrievalOptions& opt) {
   int64_t episodes = 0;
   for (const auto& p : opt.demos) {
     readers.push_back(std::make_unique<DemoReader>(p));
+    captions::task_captioning(readers.back()->task(), p);  // a task without captions fails before any progress line
     sources.push_back(std::make_unique<EpisodeFrames>(*readers.back(), camera, static_cast<int>(R)));
     episodes += readers.back()->size();
   }

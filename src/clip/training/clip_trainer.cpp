@@ -94,6 +94,19 @@ ClipTrainResult train_clip(const ClipTrainOptions& opt) {
     fail("--vocab", "has " + std::to_string(tokenizer.vocab_size()) + " ids, the model " + std::to_string(c.vocab_size));
   torch::set_num_threads(std::max(1, opt.threads));
 
+  // A checkpoint of another run is refused before the frames are loaded or
+  // rendered (minutes), so the refusal is the only line printed.
+  nlohmann::json inputs = nlohmann::json::array();
+  for (const auto& d : opt.demos) inputs.push_back({{"path", fs::absolute(d).lexically_normal().string()}, {"fingerprint", file_fingerprint(d)}});
+  const nlohmann::json identity = {{"config", to_json(c)}, {"inputs", inputs}, {"threads", opt.threads}};
+  const std::string dir = checkpoint_dir_for(opt.out);
+  const nlohmann::json meta = read_train_checkpoint_meta(dir);
+  if (!meta.is_null()) {
+    const std::string diff = first_difference(identity, meta.at("run"));
+    if (!diff.empty())
+      fail(dir, "run." + diff, "this checkpoint belongs to a run with other settings or inputs; remove it or use another --out");
+  }
+
   ClipTrainResult r;
   const auto t_frames = std::chrono::steady_clock::now();
   std::unique_ptr<Progress> frame_progress;
@@ -121,17 +134,9 @@ ClipTrainResult train_clip(const ClipTrainOptions& opt) {
   for (const auto& p : model->parameters()) r.parameters += p.numel();
   auto optimizer = make_optimizer(*model, c);
 
-  nlohmann::json inputs = nlohmann::json::array();
-  for (const auto& d : opt.demos) inputs.push_back({{"path", fs::absolute(d).lexically_normal().string()}, {"fingerprint", file_fingerprint(d)}});
-  const nlohmann::json identity = {{"config", to_json(c)}, {"inputs", inputs}, {"threads", opt.threads}};
-  const std::string dir = checkpoint_dir_for(opt.out);
   nlohmann::json history = nlohmann::json::array();
   double seconds_before = 0;
-  const nlohmann::json meta = read_train_checkpoint_meta(dir);
   if (!meta.is_null()) {
-    const std::string diff = first_difference(identity, meta.at("run"));
-    if (!diff.empty())
-      fail(dir, "run." + diff, "this checkpoint belongs to a run with other settings or inputs; remove it or use another --out");
     load_train_checkpoint(dir, meta, *model, *optimizer);
     r.start_step = meta.at("step").get<int64_t>();
     history = meta.value("history", nlohmann::json::array());
