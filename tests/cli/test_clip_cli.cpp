@@ -228,13 +228,20 @@ TEST(ClipCli, TrainedOnFramesItScoresGroundsAndEvaluatesOtherDemos) {
   r = loud("clip train --demos " + train + small + " --epochs 3 --out " + model);
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(ig::test::line_count(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("this checkpoint belongs to a run with other settings"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("run.config.epochs: this checkpoint belongs to a run with other settings"), std::string::npos)
+      << r.err;
   EXPECT_EQ(slurp(model), model_bytes);
-  // Held-out demos of a task the caption generator does not know.
+  // Held-out demos of a task the caption generator does not know, with
+  // stored frames (without them, replaying an unknown task fails first).
+  const CliRun g = run("demos generate --task PickCube --num 1 --seed 2 --render 32 --camera workspace_camera --out " +
+                           (dir / "rendered").string(),
+                       dir);
+  ASSERT_EQ(g.code, 0) << g.err;
+  const std::string rendered = (dir / "rendered/trajectory.rgb.pd_joint_delta_pos.h5").string();
   fs::create_directories(dir / "lift");
   const std::string lift = (dir / "lift/t.h5").string();
-  fs::copy_file(held_out, lift);
-  nlohmann::json meta = nlohmann::json::parse(slurp(fs::path(held_out).replace_extension(".json")));
+  fs::copy_file(rendered, lift);
+  nlohmann::json meta = nlohmann::json::parse(slurp(fs::path(rendered).replace_extension(".json")));
   meta["env_info"]["env_id"] = "LiftCube-v0";
   std::ofstream(dir / "lift/t.json") << meta.dump();
   r = loud("clip eval --weights " + model + " --demos " + lift + " --every 4");

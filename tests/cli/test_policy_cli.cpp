@@ -120,7 +120,7 @@ TEST_F(PolicyCli, KilledTrainingResumesToTheSameWeights) {
     int status = 0;
     waitpid(pid, &status, 0);
     EXPECT_TRUE(fs::exists(mark) || moment == "early") << moment;
-    if (moment == "early") EXPECT_FALSE(fs::exists(p("killed/latest.json"))) << "not killed early";
+    if (moment == "early") EXPECT_TRUE(ig::policy::checkpoint_steps(p("killed")).empty()) << "not killed early";
   }
   const auto steps_before = ig::policy::checkpoint_steps(p("killed"));
   ASSERT_FALSE(steps_before.empty());

@@ -83,6 +83,16 @@ bool wait_for(const std::function<bool()>& pred) {
   return false;
 }
 
+// The parts a `demos generate` run has saved in its resume folder (each
+// part's .json is renamed after its .h5, so a .json means a whole part).
+int saved_parts(const fs::path& state) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(state, ec))
+    n += e.path().extension() == ".json" && e.path().filename() != "job.json";
+  return n;
+}
+
 void expect_one_line_error(const CliRun& r, const std::string& part) {
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_EQ(line_count(r.err), 1) << r.err;
@@ -244,6 +254,7 @@ TEST(Reliability, GroundContinuesKslTrainingAfterSigkill) {
   // before state.json names it, each through a temporary and a rename),
   // made by hand since a random kill seldom lands there: a half-written
   // temporary of the next .pt, and the next .pt complete but not yet named.
+  // The rerun must go on from the epoch state.json names, to the same bytes.
   const fs::path kept = in / ".keys.json.resume";
   const int at = saved();
   char next[64];
@@ -274,17 +285,18 @@ TEST(Reliability, GroundContinuesKslTrainingAfterSigkill) {
 }
 
 // `score --vlm synthetic` keeps no state (it takes seconds) and writes its
-// one file atomically: SIGKILL at growing delays, from the moment the output
-// is claimed to after the run would have finished; after each kill the output
-// is either absent or the whole file of an uninterrupted run, and the same
-// command then writes those bytes and leaves nothing hidden.
+// one file atomically: SIGKILL at delays from 0 (before the program runs)
+// up, in 10 ms steps to 200 ms and doubling after that, until one lands after
+// the run finished; after each kill the output is either absent or the whole
+// file of an uninterrupted run, and the same command then writes those bytes
+// and leaves nothing hidden.
 TEST(Reliability, SyntheticScoreKilledAtAnyMomentLeavesNoHalfFile) {
   GroundInputs in("score_kill");
   const std::string ref = slurp(in / "scores.h5");
   fs::create_directories(in / "run");
   const std::string out = in / "run/s.h5";
   int absent = 0, whole = 0;
-  for (int delay_ms = 0; delay_ms <= 30000 && whole == 0; delay_ms = delay_ms < 20 ? delay_ms + 5 : delay_ms * 2) {
+  for (int delay_ms = 0; delay_ms <= 30000 && whole == 0; delay_ms = delay_ms < 200 ? delay_ms + 10 : delay_ms * 2) {
     const pid_t pid = in.start(in.score(out), in / "kill.err");
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     kill(pid, SIGKILL);
@@ -314,12 +326,7 @@ TEST(Reliability, DemosGenerateResumesAfterSigkill) {
   ASSERT_EQ(ws.run(gen + ws / "ref").code, 0);
   const std::string ref_h5 = slurp(ws / ("ref/" + kDemoName + ".h5")), ref_json = slurp(ws / ("ref/" + kDemoName + ".json"));
   const std::string state = ws / ("run/." + kDemoName + ".h5.resume");
-  auto parts = [&] {
-    int n = 0;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(state, ec)) n += e.path().extension() == ".json" && e.path().filename() != "job.json";
-    return n;
-  };
+  auto parts = [&] { return saved_parts(state); };
   auto final_tmp = [&] {
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(ws / "run", ec))
@@ -351,15 +358,12 @@ TEST(Reliability, DemosGenerateResumesAfterSigkill) {
 // resumes from it and ends with the bytes of an uninterrupted run.
 TEST(Reliability, DemosGenerateSigintKeepsTheStateItResumesFrom) {
   Workspace ws("sigint_gen");
-  const std::string gen = "demos generate --task PickCube --num 14 --seed 12 --out ";
+  // 25 demos: after the first part (10) there are 15 expert runs left, time
+  // enough for the SIGINT to land before the end on a loaded machine.
+  const std::string gen = "demos generate --task PickCube --num 25 --seed 12 --out ";
   ASSERT_EQ(ws.run(gen + ws / "ref").code, 0);
   const fs::path state = ws / ("run/." + kDemoName + ".h5.resume");
-  auto parts = [&] {
-    int n = 0;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(state, ec)) n += e.path().extension() == ".json" && e.path().filename() != "job.json";
-    return n;
-  };
+  auto parts = [&] { return saved_parts(state); };
   const pid_t pid = ws.start(gen + ws / "run", ws / "int.err");
   const bool reached = wait_for([&] { return parts() >= 1; });
   kill(pid, SIGINT);
@@ -373,7 +377,9 @@ TEST(Reliability, DemosGenerateSigintKeepsTheStateItResumesFrom) {
   EXPECT_FALSE(fs::exists(ws / ("run/" + kDemoName + ".h5")));
   const CliRun r = ws.run(gen + ws / "run");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("resuming with 1"), std::string::npos) << r.err;  // 10 or more of 14 already made
+  EXPECT_TRUE(r.err.find("resuming with 10 of 25") != std::string::npos ||
+              r.err.find("resuming with 20 of 25") != std::string::npos)
+      << r.err;
   for (const char* ext : {".h5", ".json"})
     EXPECT_EQ(slurp(ws / ("run/" + kDemoName + ext)), slurp(ws / ("ref/" + kDemoName + ext))) << ext;
   EXPECT_EQ(ws.names_in("run"), (std::vector<std::string>{kDemoName + ".h5", kDemoName + ".json"}));

@@ -331,7 +331,7 @@ TEST(DemoFile, RejectsRealBrokenFiles) {
 
 // One reader of string attributes serves the demo files and the scores
 // files (data/hdf5/h5_io.h): absent is nullopt, fixed-length values lose
-// their NUL padding, UTF-8 values (h5py's) read as they are, and a null
+// their NUL padding and keep every character when they fill their size, UTF-8 values (h5py's) read as they are, and a null
 // variable-length value (what H5Awrite stores
 // for a null pointer, and what a zeroed heap address reads as) is "".
 TEST(DemoFile, StringAttributesReadAbsentPaddedAndNullValues) {
@@ -345,6 +345,11 @@ TEST(DemoFile, StringAttributesReadAbsentPaddedAndNullValues) {
     H5Tset_size(fixed.get(), 6);
     ig::h5::Handle a(H5Acreate2(f.get(), "padded", fixed.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
     ASSERT_GE(H5Awrite(a.get(), fixed.get(), "ab\0\0\0\0"), 0);
+    ig::h5::Handle full(H5Tcopy(H5T_C_S1));  // np.bytes_("abcdef") in h5py: 6 bytes, no terminator
+    H5Tset_size(full.get(), 6);
+    H5Tset_strpad(full.get(), H5T_STR_NULLPAD);
+    ig::h5::Handle w(H5Acreate2(f.get(), "full", full.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+    ASSERT_GE(H5Awrite(w.get(), full.get(), "abcdef"), 0);
     ig::h5::Handle vlen(H5Tcopy(H5T_C_S1));
     H5Tset_size(vlen.get(), H5T_VARIABLE);
     ig::h5::Handle b(H5Acreate2(f.get(), "null", vlen.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
@@ -362,6 +367,7 @@ TEST(DemoFile, StringAttributesReadAbsentPaddedAndNullValues) {
   ig::h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   EXPECT_FALSE(ig::h5::read_string_attribute_unchecked(f.get(), "absent", path).has_value());
   EXPECT_EQ(ig::h5::read_string_attribute_unchecked(f.get(), "padded", path).value_or("?"), "ab");
+  EXPECT_EQ(ig::h5::read_string_attribute_unchecked(f.get(), "full", path).value_or("?"), "abcdef");
   EXPECT_EQ(ig::h5::read_string_attribute_unchecked(f.get(), "null", path).value_or("?"), "");
   EXPECT_EQ(ig::h5::read_string_attribute(f.get(), "null", path), "");
   EXPECT_EQ(ig::h5::read_string_attribute(f.get(), "utf8", path), "gr\xc3\xbc\xc3\x9f");

@@ -3,11 +3,11 @@
 #include <map>
 
 #include "captions/episode_captioner.h"
+#include "captions/task_facts.h"
 #include "clip/image/clip_frames.h"
 #include "clip/clip_scorer.h"
 #include "clip/training/training_set.h"
 #include "core/error.h"
-#include "captions/task_facts.h"
 #include "core/progress.h"
 #include "core/runtime.h"
 

@@ -280,10 +280,9 @@ void write_string_attribute(hid_t loc, const std::string& name, const std::strin
 
 std::optional<std::string> read_string_attribute_unchecked(hid_t loc, const std::string& name,
                                                            const std::string& file) {
-  if (H5Aexists(loc, name.c_str()) <= 0) {
-    H5Eclear2(H5E_DEFAULT);
-    return std::nullopt;
-  }
+  const htri_t exists = H5Aexists(loc, name.c_str());
+  if (exists < 0) fail_h5(file, "attribute " + name, "cannot read");
+  if (exists == 0) return std::nullopt;
   Handle attr(H5Aopen(loc, name.c_str(), H5P_DEFAULT));
   Handle type(H5Aget_type(attr.get()));
   Handle space(H5Aget_space(attr.get()));
@@ -310,6 +309,10 @@ std::optional<std::string> read_string_attribute_unchecked(hid_t loc, const std:
   Handle mem(H5Tcopy(H5T_C_S1));
   H5Tset_size(mem.get(), n);
   H5Tset_cset(mem.get(), cset);
+  // Null-padded, not H5T_C_S1's null-terminated: converting to a
+  // null-terminated string of the same size would drop the last character
+  // of a value that fills all n bytes (h5py's np.bytes_ attributes do).
+  H5Tset_strpad(mem.get(), H5T_STR_NULLPAD);
   if (H5Aread(attr.get(), mem.get(), v.data()) < 0) fail_h5(file, "attribute " + name, "cannot read");
   v.erase(std::find(v.begin(), v.end(), '\0'), v.end());  // fixed-length strings may carry NUL padding
   return v;
