@@ -61,13 +61,14 @@ def snap(fc, idx, T, width, where=None, reference=None):
             if (where is None or where[i, k]) and abs(g - ref[i, k]) <= w:
                 out[i, k] = g
     return out
-def refine_ordered(fc, idx, T):
+def refine_ordered(fc, idx, T, cells=1):
     """The cell refinement, keeping the keys' order: concept k's window is
     also bounded below by concept k-1's refined key and above by concept
-    k+1's unrefined one, so keys in order stay in order."""
+    k+1's unrefined one, so keys in order stay in order. `cells`: the
+    window's half-width in normalised frames (1: `--refine cell`)."""
     out = idx.copy()
     for i, f in enumerate(fc):
-        K, L = f.shape; w = hw(L, T)
+        K, L = f.shape; w = hw(L, T) * cells
         for k in range(K):
             key = min(max(idx[i, k], 0), L - 1)
             lo, hi = max(0, key - w), min(L - 1, key + w)
@@ -76,3 +77,16 @@ def refine_ordered(fc, idx, T):
             seg = f[k, lo:hi + 1]; best = lo + int(np.argmax(seg))
             if f[k, best] > f[k, key]: out[i, k] = best
     return out
+def preset_cells(root, tasks):
+    """Per task and preset whose scores exist under root/TASK (PegInsertionSide
+    and TurnFaucet: medium only): (task, preset, dir, truth, scores, lengths, f^c)."""
+    import os, h5py
+    for task in tasks:
+        d = f"{root}/{task}"
+        _, truth = keys(f"{d}/oracle.json")
+        for p in ["low", "medium", "high"]:
+            if not os.path.exists(f"{d}/scores_{p}.h5"):
+                continue
+            with h5py.File(f"{d}/scores_{p}.h5") as h:
+                S, Ls, tau = h["scores"][...], h["lengths"][...], float(h.attrs["logit_scale"])
+            yield task, p, d, truth, S, Ls, fc_of(S, Ls, tau)

@@ -11,29 +11,14 @@
 #      and the keys' order holds, unbounded or within 2 / 4 cells.
 #   /usr/bin/python3 bench/refine_low_noise.py PREFIX SEEDS [TASK...]
 import os, sys
-import numpy as np, h5py
+import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from refine_lib import fc_of, keys, hw
+from refine_lib import keys, hw, refine_ordered, preset_cells
 
 root = os.environ.get("REFINE_DIR", "/work/g14")
 pref = sys.argv[1]
 seeds = [int(x) for x in sys.argv[2].split(",")]
 tasks = sys.argv[3:] or ["PickCube", "StackCube", "PegInsertionSide", "TurnFaucet"]
-
-
-def refine_ordered(fc, idx, T, cells=1):
-    """refine_lib.refine_ordered with a window of `cells` cells each side."""
-    out = idx.copy()
-    for i, f in enumerate(fc):
-        K, L = f.shape; w = hw(L, T) * cells
-        for k in range(K):
-            key = min(max(idx[i, k], 0), L - 1)
-            lo, hi = max(0, key - w), min(L - 1, key + w)
-            if k > 0: lo = max(lo, min(out[i, k - 1], key))
-            if k + 1 < K: hi = min(hi, max(idx[i, k + 1], key))
-            best = lo + int(np.argmax(f[k, lo:hi + 1]))
-            if f[k, best] > f[k, key]: out[i, k] = best
-    return out
 
 
 def unanimity_snap(S, Ls, fc, idx, T, cells=None):
@@ -56,29 +41,22 @@ def mae(a, truth): return float(np.abs(a - truth).mean())
 print(f"seeds {seeds}; MAE in own frames, mean over seeds; (difference to the ordered cell, paired by seed)")
 print("| task | preset | argmax | ordered cell | refined keys = argmax | > 5 frames off | 2 cells | 3 cells | unanimity snap | within 2 cells | within 4 cells |")
 print("|---|---|---|---|---|---|---|---|---|---|---|")
-for task in tasks:
-    d = f"{root}/{task}"
-    _, truth = keys(f"{d}/oracle.json")
-    for p in ["low", "medium", "high"]:
-        if not os.path.exists(f"{d}/scores_{p}.h5"): continue
-        with h5py.File(f"{d}/scores_{p}.h5") as h:
-            S, Ls, tau = h["scores"][...], h["lengths"][...], float(h.attrs["logit_scale"])
-        fc = fc_of(S, Ls, tau)
-        _, am = keys(f"{d}/argmax_{p}.json")
-        rows = {n: [] for n in ["cell", "w2", "w3", "snap", "snap2", "snap4"]}
-        same, far = [], []
-        for s in seeds:
-            j, idx = keys(f"{d}/{pref}_{p}_s{s}.json")
-            T = j["parameters"]["normalised_length"]
-            o = refine_ordered(fc, idx, T)
-            same.append(float((o == am).mean())); far.append(int((np.abs(o - truth) > 5).sum()))
-            rows["cell"].append(mae(o, truth))
-            rows["w2"].append(mae(refine_ordered(fc, idx, T, 2), truth))
-            rows["w3"].append(mae(refine_ordered(fc, idx, T, 3), truth))
-            rows["snap"].append(mae(unanimity_snap(S, Ls, fc, o, T), truth))
-            rows["snap2"].append(mae(unanimity_snap(S, Ls, fc, o, T, 2), truth))
-            rows["snap4"].append(mae(unanimity_snap(S, Ls, fc, o, T, 4), truth))
-        base = np.array(rows["cell"])
-        cell = lambda n: f"{np.mean(rows[n]):.2f} ({np.mean(np.array(rows[n]) - base):+.2f})"
-        print(f"| {task} | {p} | {mae(am, truth):.2f} | {base.mean():.2f} | {100 * np.mean(same):.0f} % | "
-              f"{np.mean(far):.1f} of {truth.size} | {cell('w2')} | {cell('w3')} | {cell('snap')} | {cell('snap2')} | {cell('snap4')} |")
+for task, p, d, truth, S, Ls, fc in preset_cells(root, tasks):
+    _, am = keys(f"{d}/argmax_{p}.json")
+    rows = {n: [] for n in ["cell", "w2", "w3", "snap", "snap2", "snap4"]}
+    same, far = [], []
+    for s in seeds:
+        j, idx = keys(f"{d}/{pref}_{p}_s{s}.json")
+        T = j["parameters"]["normalised_length"]
+        o = refine_ordered(fc, idx, T)
+        same.append(float((o == am).mean())); far.append(int((np.abs(o - truth) > 5).sum()))
+        rows["cell"].append(mae(o, truth))
+        rows["w2"].append(mae(refine_ordered(fc, idx, T, 2), truth))
+        rows["w3"].append(mae(refine_ordered(fc, idx, T, 3), truth))
+        rows["snap"].append(mae(unanimity_snap(S, Ls, fc, o, T), truth))
+        rows["snap2"].append(mae(unanimity_snap(S, Ls, fc, o, T, 2), truth))
+        rows["snap4"].append(mae(unanimity_snap(S, Ls, fc, o, T, 4), truth))
+    base = np.array(rows["cell"])
+    cell = lambda n: f"{np.mean(rows[n]):.2f} ({np.mean(np.array(rows[n]) - base):+.2f})"
+    print(f"| {task} | {p} | {mae(am, truth):.2f} | {base.mean():.2f} | {100 * np.mean(same):.0f} % | "
+          f"{np.mean(far):.1f} of {truth.size} | {cell('w2')} | {cell('w3')} | {cell('snap')} | {cell('snap2')} | {cell('snap4')} |")

@@ -16,9 +16,9 @@
 # Same inputs as bench/refine_readouts.py.
 #   /usr/bin/python3 bench/refine_paired.py PREFIX SEEDS [TASK...]
 import os, sys
-import numpy as np, h5py
+import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from refine_lib import fc_of, keys, refine, refine_ordered, agreement, snap
+from refine_lib import keys, refine, refine_ordered, agreement, snap, preset_cells
 
 AGREE, GATE = 0.7, 0.8
 W = float(os.environ.get("SNAP_CELLS", 4))  # the gate's window in cells
@@ -42,33 +42,25 @@ def mean_se(v):
 print(f"gate: share of pairs with >= {AGREE} of paraphrases agreeing >= {GATE}, then f^c argmax within {W} cells after the cell; seeds {seeds}")
 print("| task | preset | agree share | argmax | none | cell | gate | ordered cell | cell - none | gate - none | ordered - none | order violations none / cell / gate / ordered |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-for task in tasks:
-    d = f"{root}/{task}"
-    _, truth = keys(f"{d}/oracle.json")
-    for p in ["low", "medium", "high"]:
-        if not os.path.exists(f"{d}/scores_{p}.h5"):
-            continue  # PegInsertionSide and TurnFaucet: medium only
-        with h5py.File(f"{d}/scores_{p}.h5") as h:
-            S, Ls, tau = h["scores"][...], h["lengths"][...], float(h.attrs["logit_scale"])
-        fc = fc_of(S, Ls, tau)
-        share = float((agreement(S, Ls, fc) >= AGREE).mean())
-        _, am = keys(f"{d}/argmax_{p}.json")
-        none, cell, gate, ordered, viol = [], [], [], [], np.zeros(4)
-        for s in seeds:
-            j, idx = keys(f"{d}/{pref}_{p}_s{s}.json")
-            T = j["parameters"]["normalised_length"]
-            c = refine(fc, idx, T, 0, "all")
-            o = refine_ordered(fc, idx, T)
-            g = snap(fc, c, T, W) if share >= GATE else c
-            none.append(np.abs(idx - truth).mean())
-            cell.append(np.abs(c - truth).mean())
-            gate.append(np.abs(g - truth).mean())
-            ordered.append(np.abs(o - truth).mean())
-            viol += [order_violations(idx), order_violations(c), order_violations(g), order_violations(o)]
-        dc = mean_se(np.array(cell) - np.array(none))
-        dg = mean_se(np.array(gate) - np.array(none))
-        do = mean_se(np.array(ordered) - np.array(none))
-        print(f"| {task} | {p} | {share:.2f} | {np.abs(am - truth).mean():.2f} | {np.mean(none):.2f} | "
-              f"{np.mean(cell):.2f} | {np.mean(gate):.2f} | {np.mean(ordered):.2f} | {dc[0]:+.2f} +- {dc[1]:.2f} | "
-              f"{dg[0]:+.2f} +- {dg[1]:.2f} | {do[0]:+.2f} +- {do[1]:.2f} | "
-              + " / ".join(f"{v / len(seeds):.1f}" for v in viol) + " |")
+for task, p, d, truth, S, Ls, fc in preset_cells(root, tasks):
+    share = float((agreement(S, Ls, fc) >= AGREE).mean())
+    _, am = keys(f"{d}/argmax_{p}.json")
+    none, cell, gate, ordered, viol = [], [], [], [], np.zeros(4)
+    for s in seeds:
+        j, idx = keys(f"{d}/{pref}_{p}_s{s}.json")
+        T = j["parameters"]["normalised_length"]
+        c = refine(fc, idx, T, 0, "all")
+        o = refine_ordered(fc, idx, T)
+        g = snap(fc, c, T, W) if share >= GATE else c
+        none.append(np.abs(idx - truth).mean())
+        cell.append(np.abs(c - truth).mean())
+        gate.append(np.abs(g - truth).mean())
+        ordered.append(np.abs(o - truth).mean())
+        viol += [order_violations(idx), order_violations(c), order_violations(g), order_violations(o)]
+    dc = mean_se(np.array(cell) - np.array(none))
+    dg = mean_se(np.array(gate) - np.array(none))
+    do = mean_se(np.array(ordered) - np.array(none))
+    print(f"| {task} | {p} | {share:.2f} | {np.abs(am - truth).mean():.2f} | {np.mean(none):.2f} | "
+          f"{np.mean(cell):.2f} | {np.mean(gate):.2f} | {np.mean(ordered):.2f} | {dc[0]:+.2f} +- {dc[1]:.2f} | "
+          f"{dg[0]:+.2f} +- {dg[1]:.2f} | {do[0]:+.2f} +- {do[1]:.2f} | "
+          + " / ".join(f"{v / len(seeds):.1f}" for v in viol) + " |")
