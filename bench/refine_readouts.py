@@ -15,12 +15,9 @@
 import os, sys
 import numpy as np, h5py
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from refine_lib import fc_of, keys, refine
-task = sys.argv[1]; d = os.environ.get("REFINE_DIR", "/work/g14") + f"/{task}"; pref = sys.argv[2] if len(sys.argv) > 2 else "ig"; seeds = [int(x) for x in (sys.argv[3] if len(sys.argv) > 3 else "0,1").split(",")]
-_, truth = keys(f"{d}/oracle.json")
-for p in ["low", "medium", "high"]:
-    with h5py.File(f"{d}/scores_{p}.h5") as h:
-        fc = fc_of(h["scores"][...], h["lengths"][...], float(h.attrs["logit_scale"]))
+from refine_lib import fc_of, keys, refine, preset_cells
+task = sys.argv[1]; root = os.environ.get("REFINE_DIR", "/work/g14"); d = f"{root}/{task}"; pref = sys.argv[2] if len(sys.argv) > 2 else "ig"; seeds = [int(x) for x in (sys.argv[3] if len(sys.argv) > 3 else "0,1").split(",")]
+for _, p, d, truth, S, Ls, fc in preset_cells(root, [task]):
     _, am = keys(f"{d}/argmax_{p}.json")
     row = {"argmax": np.abs(am - truth).mean()}
     for s in seeds:
