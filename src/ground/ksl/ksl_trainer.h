@@ -45,10 +45,13 @@ struct KslTrainOptions {
   // over the first `fc_smooth_until` share of the epochs. 0: off (the
   // paper). Default on: StackCube low, 200 demos, the paper's form 14.75
   // frames (three stuck concepts), with σ_0 = 0.25 T̄ 1.73. σ_0 = 0.5 T̄
-  // narrowed over 0.8 of the epochs is better or level in 7 of 8 cells at
-  // 200 epochs x 3 seeds (high noise by 0.28-0.29 frames, StackCube low by
-  // 0.19) and 0.12 worse on TurnFaucet (docs/ksl-net.md, "Stuck concepts").
-  double fc_smooth = 0.5;
+  // (the default for a day) leaves f^c nearly flat at the start; on 1000
+  // PickCube demos at 40 epochs the boost then pulled the late concepts
+  // early for good in some seeds (low / medium / high 3.64 ± 5.06,
+  // 4.29 ± 4.87, 10.65 ± 7.36 frames; without the boost 0.61-2.25), which
+  // σ_0 = 0.25 T̄ over 0.8 of the epochs does not (docs/ksl-net.md,
+  // "Stuck concepts").
+  double fc_smooth = 0.25;
   double fc_smooth_until = 0.8;
   InfoEstimator info_estimator = InfoEstimator::Marginal;
   // Warm start (loss_fit_fc.h): for the first `warm_start` share of the
