@@ -13,11 +13,13 @@
 # cells); cell+absGxS; glob xS (to the trajectory's f^c argmax if it lies
 # within S cells); cell+glob xS. DIR is $REFINE_DIR (default /work/g14).
 import os, sys
-import numpy as np, h5py
+import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from refine_lib import fc_of, keys, refine, preset_cells
-task = sys.argv[1]; root = os.environ.get("REFINE_DIR", "/work/g14"); d = f"{root}/{task}"; pref = sys.argv[2] if len(sys.argv) > 2 else "ig"; seeds = [int(x) for x in (sys.argv[3] if len(sys.argv) > 3 else "0,1").split(",")]
+from refine_lib import keys, refine, preset_cells
+task = sys.argv[1]; root = os.environ.get("REFINE_DIR", "/work/g14"); pref = sys.argv[2] if len(sys.argv) > 2 else "ig"; seeds = [int(x) for x in (sys.argv[3] if len(sys.argv) > 3 else "0,1").split(",")]
+fcs = {}  # per preset, for the detail below
 for _, p, d, truth, S, Ls, fc in preset_cells(root, [task]):
+    fcs[p] = fc
     _, am = keys(f"{d}/argmax_{p}.json")
     row = {"argmax": np.abs(am - truth).mean()}
     for s in seeds:
@@ -33,9 +35,7 @@ for _, p, d, truth, S, Ls, fc in preset_cells(root, [task]):
         for n, v in r.items(): row.setdefault(n, []).append(np.abs(v - truth).mean())
     print(p, " ".join(f"{n}={np.mean(v):.2f}" for n, v in row.items()))
 if len(sys.argv) > 4:
-    p = sys.argv[4]
-    with h5py.File(f"{d}/scores_{p}.h5") as h:
-        fc = fc_of(h["scores"][...], h["lengths"][...], float(h.attrs["logit_scale"]))
+    p = sys.argv[4]; fc = fcs[p]
     _, am = keys(f"{d}/argmax_{p}.json")
     j, idx = keys(f"{d}/{pref}_{p}_s{seeds[0]}.json"); T = j["parameters"]["normalised_length"]
     print("per concept MAE argmax", np.abs(am - truth).mean(0).round(2), "none", np.abs(idx - truth).mean(0).round(2),
