@@ -214,7 +214,9 @@ TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
 // strings), finds the version 1 attribute message named `name` and runs
 // `patch` on its bytes `b` with, in scope, m (the message's data), t (its
 // datatype) and at (its value), then writes it back; exit 1 if not found.
-static std::string patch_attribute_script(const std::string& path, const std::string& name, const std::string& patch) {
+// more_attributes: further lines of the `with` block (indented 4).
+static std::string patch_attribute_script(const std::string& path, const std::string& name, const std::string& patch,
+                                          const std::string& more_attributes = "") {
   return "import h5py, numpy as np, struct, sys\n"
          "p = '" + path + "'\n"
          "with h5py.File(p, 'w') as f:\n"
@@ -222,7 +224,8 @@ static std::string patch_attribute_script(const std::string& path, const std::st
          "    f['lengths'] = np.array([6], 'i4')\n"
          "    f.attrs['version'] = np.int32(1)\n"
          "    f.attrs['vlm'] = 'synthetic'\n"
-         "    f.attrs['demos'] = 'demos.h5'\n"
+         "    f.attrs['demos'] = 'demos.h5'\n" +
+         more_attributes +
          "b = bytearray(open(p, 'rb').read())\n"
          "pad = lambda x: (x + 7) // 8 * 8\n"
          "nm = b'" + name + "\\0'\n"
@@ -279,6 +282,55 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
     }
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
+}
+
+// The fuzzer's seventh (docs/reliability.md, Run 6): an enumeration
+// datatype claiming 511 members in a 20-byte description, whose names
+// libhdf5 strdups one after another off the object header's chunk (a heap
+// read overflow in H5Aexists). Here an h5py bool attribute (an enumeration
+// of an int8: FALSE, TRUE, names padded to 8, values 0 and 1; 38 bytes,
+// 40 with the attribute message's padding)
+// claims 511 members, or its second name loses its NUL; and a dataset's
+// own datatype message (lengths' int32 made an enumeration) claims 511.
+TEST(ScoresFile, ADatatypeClaimingMoreThanItHoldsIsAnError) {
+  ig::toy::Scratch d("scores_enum");
+  const std::string bool_attribute = "    f.attrs['flag'] = np.bool_(True)\n";
+  const std::map<std::string, std::string> patches = {
+      {"members", "b[t + 1:t + 3] = struct.pack('<H', 511)"},
+      {"name", "b[t + 28:t + 36] = b'TRUEXXXX'"}};
+  for (const auto& [part, patch] : patches) {
+    ASSERT_EQ(python(patch_attribute_script(d / (part + ".h5"), "flag", patch, bool_attribute), d.path.string()), 0)
+        << part;
+    const std::string e = error_of([&] { ig::read_scores(d / (part + ".h5")); });
+    EXPECT_TRUE(has(e, part + ".h5: attribute flag: corrupt attribute message at byte ")) << e;
+    EXPECT_TRUE(has(e, part == "members" ? ": the name of member 2 of 511 at byte 36 runs past the datatype's 40 bytes"
+                                         : ": the name of member 1 of 2 at byte 28 runs past the datatype's 40 bytes"))
+        << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  // the same file unpatched reads (the bool attribute is not ours: ignored)
+  ASSERT_EQ(python(patch_attribute_script(d / "ok.h5", "flag", "pass", bool_attribute), d.path.string()), 0);
+  EXPECT_EQ(ig::read_scores(d / "ok.h5").vlm, "synthetic");
+
+  // lengths' int32 datatype message (class 0, version 1: 0x10; signed) made
+  // class 8 with 511 members: its "base type" is the 8 bytes after
+  ASSERT_EQ(python("import h5py, numpy as np, struct\n"
+                   "p = '" + (d / "dataset.h5") + "'\n"
+                   "with h5py.File(p, 'w') as f:\n"
+                   "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
+                   "    f['lengths'] = np.array([6], 'i4')\n"
+                   "    f.attrs['version'] = np.int32(1)\n"
+                   "    at = h5py.h5o.get_info(f['lengths'].id).addr\n"
+                   "b = bytearray(open(p, 'rb').read())\n"
+                   "i = b.index(bytes([0x10, 8, 0, 0, 4, 0, 0, 0, 0, 0, 32, 0]), at)\n"
+                   "b[i:i + 3] = bytes([0x18, 0xff, 0x01])\n"
+                   "open(p, 'wb').write(b)\n",
+                   d.path.string()),
+            0);
+  const std::string e = error_of([&] { ig::read_scores(d / "dataset.h5"); });
+  EXPECT_TRUE(has(e, "dataset.h5: lengths: corrupt datatype message at byte ")) << e;
+  EXPECT_TRUE(has(e, ": the name of member 0 of 511 at byte 16 has no end inside the datatype's 16 bytes")) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
 // A variable-length string whose heap address is 0 reads as a null

@@ -54,6 +54,88 @@ bool fits(const FileBytes& bytes, uint64_t start, uint64_t size) {
   return start <= bytes.size() && size <= bytes.size() - start;
 }
 
+uint64_t pad8(uint64_t n) { return (n + 7) / 8 * 8; }
+
+constexpr uint16_t kDatatypeMessage = 0x03;
+constexpr unsigned kSharedMessageFlag = 0x02;
+constexpr unsigned kMaxTypeDepth = 16;  // a deeper nesting is refused (none is written by anything we know)
+
+// Where a datatype description at t ends, within its n bytes; 0, with
+// *why, where it does not fit in them. libhdf5 1.10 decodes one
+// (H5O_dtype_decode_helper: class and version, 3 bytes of class bit
+// fields, the size (4), the class's properties) by what it claims alone:
+// member names are strdup'ed, enumeration values memcpy'd, nested types
+// decoded, none bounded by the message (fuzz_scores: an enumeration
+// claiming 511 members in a 20-byte description, its names strdup'ed off
+// the chunk). Classes and versions libhdf5 refuses itself end at byte 8.
+uint64_t datatype_end(const unsigned char* t, uint64_t n, unsigned depth, std::string* why) {
+  if (n < 8) return *why = "a datatype cut off after " + std::to_string(n) + " bytes", 0;
+  if (depth > kMaxTypeDepth) return *why = "datatypes nested more than " + std::to_string(kMaxTypeDepth) + " deep", 0;
+  const unsigned type_class = t[0] & 0x0f, version = t[0] >> 4;
+  const uint64_t members = decode(t + 1, 2);
+  uint64_t p = 8;
+  const auto take = [&](uint64_t k, const char* what) {
+    if (k <= n - p) return p += k, true;
+    *why = std::string(what) + " at byte " + std::to_string(p) + " runs past the datatype's " + std::to_string(n) +
+           " bytes";
+    return false;
+  };
+  // a name: NUL-terminated, padded to 8 bytes before version 3
+  const auto name = [&](uint64_t i) {
+    const std::string what = "the name of member " + std::to_string(i) + " of " + std::to_string(members);
+    const void* nul = p < n ? std::memchr(t + p, 0, n - p) : nullptr;
+    if (!nul) {
+      *why = what + " at byte " + std::to_string(p) + " has no end inside the datatype's " + std::to_string(n) +
+             " bytes";
+      return false;
+    }
+    const uint64_t bytes = static_cast<const unsigned char*>(nul) - (t + p) + 1;
+    return take(version < 3 ? pad8(bytes) : bytes, what.c_str());
+  };
+  const auto nested = [&](uint64_t* size) {
+    const uint64_t end = datatype_end(t + p, n - p, depth + 1, why);
+    if (end == 0) return false;
+    if (size) *size = decode(t + p + 4, 4);
+    return p += end, true;
+  };
+  if (version < 1 || version > 3) return p;
+  switch (type_class) {
+    case 0: case 4: return take(4, "a bit offset and precision") ? p : 0;  // fixed point, bit field
+    case 1: return take(12, "a floating-point layout") ? p : 0;
+    case 2: return take(2, "a precision") ? p : 0;  // time
+    case 3: case 7: return p;                       // string, reference
+    case 5: return take(t[1], "an opaque tag") ? p : 0;
+    case 6: {  // compound: per member its name, offset (v1: then 28 bytes of dimensions), type
+      const uint64_t size = decode(t + 4, 4);
+      uint64_t offset_bytes = 1;
+      for (uint64_t s = size; s > 0xff; s >>= 8) ++offset_bytes;
+      for (uint64_t i = 0; i < members; ++i)
+        if (!name(i) || !take(version == 1 ? 32 : version == 2 ? 4 : offset_bytes, "a member offset") || !nested(nullptr))
+          return 0;
+      return p;
+    }
+    case 8: {  // enumeration: its base type, the names, then members x the base's size of values
+      uint64_t base = 0;
+      if (!nested(&base)) return 0;
+      for (uint64_t i = 0; i < members; ++i)
+        if (!name(i)) return 0;
+      if (base != 0 && members > (n - p) / base)
+        return *why = std::to_string(members) + " values of " + std::to_string(base) + " bytes run past the datatype's " +
+                      std::to_string(n) + " bytes",
+               0;
+      return p + members * base;
+    }
+    case 9: return nested(nullptr) ? p : 0;  // variable length: its base type
+    case 10: {                               // array: rank, (3 reserved), sizes, (permutation), base type
+      if (!take(1, "an array's rank")) return 0;
+      const unsigned rank = t[p - 1];
+      if (rank > 32) return p;  // libhdf5 refuses it
+      return take(version < 3 ? 3 + 8 * rank : 4 * rank, "an array's dimensions") && nested(nullptr) ? p : 0;
+    }
+    default: return p;
+  }
+}
+
 }  // namespace
 
 bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
@@ -95,6 +177,7 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
       HeaderMessage m;
       m.type = static_cast<uint16_t>(decode(&buf[p], v1 ? 2 : 1));
       m.size = decode(&buf[p + (v1 ? 2 : 1)], 2);
+      m.flags = buf[p + (v1 ? 4 : 3)];
       if (m.size > size - p - head) break;  // libhdf5 reports a message past its chunk
       m.at = start + p;
       m.data = &buf[p + head];
@@ -126,7 +209,14 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
 
 void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
                          const std::string& field) {
-  for_each_message(bytes, sizes, header, path, field, [](const HeaderMessage&) { return true; });
+  for_each_message(bytes, sizes, header, path, field, [&](const HeaderMessage& m) {
+    // a dataset's (or committed datatype's) own datatype; a shared one is
+    // a reference to where it is
+    std::string why;
+    if (m.type == kDatatypeMessage && !(m.flags & kSharedMessageFlag) && datatype_end(m.data, m.size, 0, &why) == 0)
+      fail(path, field, "corrupt datatype message at byte " + std::to_string(m.at) + ": " + why);
+    return true;
+  });
 }
 
 void check_root_object_header(const std::string& path) {
@@ -237,8 +327,6 @@ namespace {
 constexpr uint16_t kAttributeMessage = 0x0C;
 constexpr unsigned kVariableLengthClass = 9;
 
-uint64_t pad8(uint64_t n) { return (n + 7) / 8 * 8; }
-
 // Elements of a dataspace message: version 1 (version, rank, flags, 5
 // reserved, then the sizes) or 2 (version, rank, flags, type: 0 scalar,
 // 1 simple, 2 null, then the sizes). False where it cannot be read.
@@ -289,9 +377,13 @@ void check_attributes(hid_t owner, const std::string& path) {
                std::to_string(at_data) + " bytes of its " + std::to_string(m.size));
     const std::string field = "attribute " + std::string(reinterpret_cast<const char*>(d + at_name),
                                                          strnlen(reinterpret_cast<const char*>(d + at_name), name_size));
+    if (d[0] > 1 && (d[1] & 1)) return true;  // a shared datatype: a reference to one, checked where it is
+    // libhdf5 decodes the datatype before the dataspace
+    std::string why;
+    if (datatype_end(d + at_type, padded(type_size), 0, &why) == 0)
+      fail(path, field, "corrupt attribute message at byte " + std::to_string(m.at) + ": " + why);
     uint64_t count = 0;
-    if ((d[0] > 1 && (d[1] & 1)) || type_size < 8 || !dataspace_elements(d + at_space, space_size, sizes.length, &count))
-      return true;  // a shared datatype (a reference), or parts libhdf5 refuses itself
+    if (!dataspace_elements(d + at_space, space_size, sizes.length, &count)) return true;  // libhdf5 refuses it
     // A fixed-point or floating-point type's bits (bit offset and
     // precision, 2 bytes each at its bytes 8-11) must lie inside its size:
     // libhdf5 converts by them, reading past the value otherwise

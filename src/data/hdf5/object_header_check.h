@@ -24,6 +24,7 @@ namespace ig::h5 {
 // message header) and its data.
 struct HeaderMessage {
   uint16_t type = 0;
+  unsigned flags = 0;  // bit 1: shared (the data is a reference to the message elsewhere)
   uint64_t at = 0;
   const unsigned char* data = nullptr;
   uint64_t size = 0;
@@ -40,7 +41,10 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
                       const std::string& field, const std::function<bool(const HeaderMessage&)>& visit);
 
 // Checks the object header at absolute byte `header`: that every chunk
-// fits in the file.
+// fits in the file, and that every datatype message (a dataset's type)
+// holds the description it claims: libhdf5 decodes member names, values
+// and nested types by the description alone, reading past the message
+// otherwise.
 void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
                          const std::string& field);
 
@@ -60,6 +64,10 @@ void check_child_object_header(hid_t loc, const std::string& name);
 // - its name, datatype, dataspace and data (values x the datatype's size)
 //   must fit in the message: libhdf5 copies them out by the sizes the
 //   message gives, unchecked (heap read overflows in H5Aexists, found by
+//   fuzz_scores);
+// - its datatype's description must hold what it claims (member names
+//   with their NULs, values, nested types: an enumeration claiming 511
+//   members in 20 bytes had libhdf5 strdup names off the chunk, found by
 //   fuzz_scores);
 // - a variable-length value (a string) claims its length and its elements'
 //   size, and libhdf5 allocates length x size while converting it, before
