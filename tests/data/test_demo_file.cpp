@@ -476,6 +476,33 @@ TEST(DemoFile, AnObjectHeaderChunkPastTheEndIsAnErrorBeforeItIsAllocated) {
   }
 }
 
+// libhdf5 takes addresses relative to where the superblock is (byte 0),
+// whatever base address the superblock stores (H5F__super_read replaces
+// it): the check reading by the stored base looked at other bytes and let
+// the root's 4 GiB continuation through (fuzz_demo_h5, Run 7: base 179).
+TEST(DemoFile, TheStoredBaseAddressIsIgnoredAsLibhdf5IgnoresIt) {
+  TempDir dir("obase");
+  fs::copy_file(kReal, dir / "t.h5");
+  fs::permissions(dir / "t.h5", fs::perms::owner_write, fs::perm_options::add);
+  const int64_t header = ig::test::root_object_header(dir / "t.h5");
+  ASSERT_GT(header, 0);
+  uint64_t size = 0;
+  const int64_t chunk =
+      ig::test::corrupt_object_header(dir / "t.h5", header, ig::test::HeaderPart::kContinuationLength, &size);
+  ASSERT_GE(chunk, 0);
+  {
+    std::fstream f(dir / "t.h5", std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(24);  // version 0 superblock, 8-byte addresses: the base address at bytes 24-31
+    const char base[8] = {static_cast<char>(179), 0, 0, 0, 0, 0, 0, 0};
+    f.write(base, 8);
+  }
+  const std::string msg = error_of([&] { ig::DemoReader r(dir / "t.h5"); });
+  EXPECT_TRUE(has(msg, dir / "t.h5: /: corrupt object header at byte " + std::to_string(header) + ": a chunk of " +
+                           std::to_string(size) + " bytes at byte " + std::to_string(chunk) + " runs past the end"))
+      << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
 // A continuation message whose data size says 0: libhdf5 still decodes a
 // chunk's address and length from the bytes after it and allocated the
 // chunk (fuzz_demo_h5: 171 GB at the root, while the file opened).

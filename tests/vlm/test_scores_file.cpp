@@ -151,6 +151,15 @@ TEST(ScoresFile, ACorruptGlobalHeapIsAnErrorNotAHang) {
   EXPECT_TRUE(has(e, d / "s.h5")) << e;
   EXPECT_TRUE(has(e, "corrupt global heap collection at byte " + std::to_string(at))) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  // Run 7's: the collection's size 2^64 - 1, which libhdf5 would allocate
+  ig::write_scores(d / "size.h5", toy_scores(2));
+  const int64_t size_at = ig::test::corrupt_global_heap(d / "size.h5", ig::test::HeapPart::kCollectionSize);
+  ASSERT_GE(size_at, 0);
+  const std::string s = error_of([&] { ig::read_scores(d / "size.h5"); });
+  EXPECT_TRUE(has(s, "size.h5: string attributes: corrupt global heap collection at byte " + std::to_string(size_at) +
+                         ": a size of 18446744073709551615 bytes (libhdf5 would try to allocate it)"))
+      << s;
+  EXPECT_EQ(s.find('\n'), std::string::npos) << s;
 }
 
 // A dataspace claiming more than the file holds (a fuzzer finding: the

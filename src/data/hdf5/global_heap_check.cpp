@@ -62,7 +62,17 @@ void check_global_heaps(hid_t file, const std::string& path, const std::string& 
     if (!bytes.read(at, header, &h)) continue;
     if (h[4] != 1) continue;  // not version 1: libhdf5 refuses it with an error
     const uint64_t size = decode(&h[8], length_bytes);
-    // Past the end, libhdf5 fails to read it: an error, not a hang.
+    // libhdf5 checks that a collection ends inside the file (its end of
+    // allocation) as address + size, which wraps for a size near 2^64 and
+    // passes: it then asks realloc for that size (fuzz_scores, Run 7:
+    // 2^64 - 1 bytes, an ASan report; elsewhere a failed allocation). Past
+    // the end otherwise, libhdf5 refuses it: an error, not a hang, and
+    // bytes that only look like a collection (in a dataset) are not
+    // refused for it.
+    if (size > ~uint64_t{0} - at)
+      fail(path, field,
+           "corrupt global heap collection at byte " + std::to_string(at) + ": a size of " + std::to_string(size) +
+               " bytes (libhdf5 would try to allocate it)");
     if (size < header || !bytes.read(at, size, &c)) continue;
     uint64_t object = 0;
     const std::string why = walk(c, length_bytes, &object);

@@ -246,9 +246,13 @@ void check_root_object_header(const std::string& path) {
   } else {
     return;
   }
-  if (sizes.address < 2 || sizes.address > 8 || !bytes.read(addresses, sizes.address, &buf)) return;
-  sizes.base = decode(buf.data(), sizes.address);
-  if (sizes.length < 2 || sizes.length > 8) return;
+  // Addresses are relative to the superblock's own position (byte 0
+  // here): libhdf5 replaces a stored base address that differs by it
+  // (H5F__super_read), so reading by the stored one checked the wrong
+  // bytes (fuzz_demo_h5: base 179, the root's continuation of 4 GiB
+  // unchecked).
+  if (sizes.address < 2 || sizes.address > 8 || sizes.length < 2 || sizes.length > 8) return;
+  sizes.base = 0;
   if (version <= 1 && bytes.read(addresses + 3 * sizes.address, sizes.address, &buf)) {
     // The driver information block (version 0 superblocks): version,
     // 3 reserved, the information's size (4), the driver's name (8), the
