@@ -12,6 +12,7 @@
 #include "data/hdf5/h5_io.h"
 #include "data/hdf5/h5_lock.h"
 #include "data/hdf5/object_header_check.h"
+#include "data/hdf5/symbol_table_check.h"
 
 namespace ig {
 
@@ -126,6 +127,7 @@ H5::H5File open_h5(const std::string& path) {
   h5::check_root_object_header(path);  // libhdf5 reads it while opening (data/hdf5/object_header_check.h)
   H5::H5File f(path, H5F_ACC_RDONLY);
   h5::check_attributes(f.getId(), path);  // the root's, before any is looked up or read
+  h5::check_symbol_table(f.getId(), path, "/");  // before its links are looked up (fuzz_scores, Run 7)
   return f;
 }
 

@@ -8,9 +8,12 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "../support/corrupt_global_heap.h"
 #include "../support/corrupt_object_header.h"
+#include "../support/corrupt_symbol_table.h"
 #include "core/error.h"
 #include "vlm/scores_file.h"
 #include "toy_demos.h"
@@ -160,6 +163,26 @@ TEST(ScoresFile, ACorruptGlobalHeapIsAnErrorNotAHang) {
                          ": a size of 18446744073709551615 bytes (libhdf5 would try to allocate it)"))
       << s;
   EXPECT_EQ(s.find('\n'), std::string::npos) << s;
+}
+
+// The root group's symbol table, checked before its links are looked up
+// as the demo reader checks it (data/hdf5/symbol_table_check.h): Run 7's
+// fuzz_scores input had the root's local heap claim a data segment of
+// 2^54 bytes, which libhdf5 allocated (H5Lexists -> H5HL_protect).
+TEST(ScoresFile, ACorruptRootSymbolTableIsAnErrorBeforeItIsAllocated) {
+  using Part = ig::test::SymbolTablePart;
+  ig::toy::Scratch d("scores_stab");
+  for (const auto& [part, expect] : std::vector<std::pair<Part, std::string>>{
+           {Part::kHeapSize, "gives a data segment of 18446744073709551615 bytes that runs past the end of the file"},
+           {Part::kHeapDataSegment, "gives the undefined address for its data segment"}}) {
+    ig::write_scores(d / "s.h5", toy_scores(2));
+    const int64_t at = ig::test::corrupt_symbol_table(d / "s.h5", part);
+    ASSERT_GE(at, 0);
+    const std::string e = error_of([&] { ig::read_scores(d / "s.h5"); });
+    EXPECT_TRUE(has(e, "s.h5: /: corrupt old-style group: the local heap at byte " + std::to_string(at) + " " + expect))
+        << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
 }
 
 // A dataspace claiming more than the file holds (a fuzzer finding: the
