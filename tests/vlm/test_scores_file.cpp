@@ -365,6 +365,28 @@ TEST(ScoresFile, ADatatypeClaimingMoreThanItHoldsIsAnError) {
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
+// The fuzzer's (Run 7): a string attribute's value names a global heap
+// object its collection does not hold, which libhdf5 looks up in the
+// collection's table unchecked (SEGV in H5HG_read); and one whose object
+// is longer than the value's length, which libhdf5 would copy whole into
+// a buffer of that length (a heap write overflow). vlm's value is
+// "synthetic": length 9, then the collection's address and the index.
+TEST(ScoresFile, AStringNamingAHeapObjectItCannotHoldIsAnError) {
+  ig::toy::Scratch d("scores_gref");
+  const std::map<std::string, std::pair<std::string, std::string>> patches = {
+      {"index", {"b[at + 12:at + 16] = struct.pack('<I', 99)", "names object 99 of the collection at byte "}},
+      {"free", {"b[at + 12:at + 16] = struct.pack('<I', 0)", "names object 0 of the collection at byte "}},
+      {"short", {"b[at:at + 4] = struct.pack('<I', 2)", ", whose 9 bytes are more than the value's 2"}}};
+  for (const auto& [part, patch] : patches) {
+    ASSERT_EQ(python(patch_attribute_script(d / (part + ".h5"), "vlm", patch.first), d.path.string()), 0) << part;
+    const std::string e = error_of([&] { ig::read_scores(d / (part + ".h5")); });
+    EXPECT_TRUE(has(e, part + ".h5: attribute vlm: corrupt global heap reference: the value names object ")) << e;
+    EXPECT_TRUE(has(e, patch.second)) << e;
+    if (part != "short") EXPECT_TRUE(has(e, ", which has no such object")) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
 // A variable-length string whose heap address is 0 reads as a null
 // pointer (a "null string"), which HDF5's C++ Attribute::read gave to
 // strlen (fuzz_scores: SEGV); it is "".

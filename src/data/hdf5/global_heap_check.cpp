@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <vector>
 
 #include "core/error.h"
@@ -13,8 +14,11 @@ namespace ig::h5 {
 namespace {
 
 // The walk of H5HG__cache_heap_deserialize (libhdf5 1.10, H5HGcache.c) over
-// one collection's bytes: "" if it ends, else why it would not.
-std::string walk(const std::vector<unsigned char>& c, size_t length_bytes, uint64_t* at) {
+// one collection's bytes: "" if it ends, else why it would not. Where it
+// ends, *objects has each object's index and size (the free space, index
+// 0, left out).
+std::string walk(const std::vector<unsigned char>& c, size_t length_bytes, uint64_t* at,
+                 std::map<uint64_t, uint64_t>* objects = nullptr) {
   const uint64_t header = 8 + length_bytes, object_header = 8 + length_bytes;
   const uint64_t size = c.size();
   uint64_t p = header;
@@ -28,6 +32,7 @@ std::string walk(const std::vector<unsigned char>& c, size_t length_bytes, uint6
     const uint64_t need = idx > 0 ? object_header + ((n + 7) / 8) * 8 : n;
     if (need == 0) return "a free-space object of size 0 (libhdf5 would loop for ever)";
     if (need > size - p) return "object " + std::to_string(idx) + " of " + std::to_string(n) + " bytes runs past it";
+    if (objects && idx > 0) (*objects)[idx] = n;
     p += need;
   }
   return "";
@@ -81,6 +86,33 @@ void check_global_heaps(hid_t file, const std::string& path, const std::string& 
            "corrupt global heap collection at byte " + std::to_string(at) + ": " + why + " (at byte " +
                std::to_string(at + object) + ")");
   }
+}
+
+void check_global_heap_object(FileBytes& bytes, const FormatSizes& sizes, uint64_t address, uint64_t index,
+                              uint64_t most, const std::string& path, const std::string& field) {
+  const uint64_t header = 8 + sizes.length;
+  std::vector<unsigned char> c;
+  if (sizes.length < 1 || sizes.length > 8 || sizes.base > bytes.size() || address > bytes.size() - sizes.base)
+    return;
+  const uint64_t at = sizes.base + address;
+  if (!bytes.read(at, header, &c) || !std::equal(c.begin(), c.begin() + 4, "GCOL") || c[4] != 1)
+    return;  // libhdf5 refuses a collection without its signature or of another version
+  const uint64_t size = decode(&c[8], sizes.length);
+  if (size < header || !bytes.read(at, size, &c)) return;  // past the end: libhdf5 refuses it (or check_global_heaps)
+  std::map<uint64_t, uint64_t> objects;
+  uint64_t object = 0;
+  const std::string why = walk(c, sizes.length, &object, &objects);
+  if (!why.empty())  // as check_global_heaps says it
+    fail(path, field,
+         "corrupt global heap collection at byte " + std::to_string(at) + ": " + why + " (at byte " +
+             std::to_string(at + object) + ")");
+  const std::string where = "corrupt global heap reference: the value names object " + std::to_string(index) +
+                            " of the collection at byte " + std::to_string(at);
+  const auto it = objects.find(index);
+  if (it == objects.end()) fail(path, field, where + ", which has no such object");
+  if (it->second > most)
+    fail(path, field,
+         where + ", whose " + std::to_string(it->second) + " bytes are more than the value's " + std::to_string(most));
 }
 
 }  // namespace ig::h5

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "data/hdf5/global_heap_check.h"
 
 namespace ig::h5 {
 
@@ -419,12 +420,17 @@ void check_attributes(hid_t owner, const std::string& path) {
     const uint64_t base = type_size >= 16 ? decode(d + at_type + 12, 4) : 1;
     const uint64_t step = 8 + sizes.address;
     for (uint64_t e = 0; e < count && at_data + (e + 1) * step <= m.size; ++e) {
-      const uint64_t length = decode(d + at_data + e * step, 4);
+      const unsigned char* v = d + at_data + e * step;
+      const uint64_t length = decode(v, 4), heap = decode(v + 4, sizes.address),
+                     index = decode(v + 4 + sizes.address, 4);
       if (length > 0 && (base == 0 || base > bytes.size() / length))
         fail(path, field,
              "corrupt attribute message at byte " + std::to_string(m.at) + ": a variable-length value of " +
                  std::to_string(length) + " x " + std::to_string(base) + " bytes, more than the whole file (" +
                  std::to_string(bytes.size()) + " bytes)");
+      // libhdf5 reads the object where the heap address is not 0 (0 is a
+      // null value) and the length is not 0
+      if (length > 0 && heap != 0) check_global_heap_object(bytes, sizes, heap, index, length * base, path, field);
     }
     return true;
   });
