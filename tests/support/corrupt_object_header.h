@@ -23,7 +23,10 @@ constexpr uint64_t kHugeChunk = 4261412184;
 // a continuation message whose data size says 0 while the 16 bytes after
 // it still say a chunk of 4261412184 bytes (libhdf5 decodes them anyway;
 // the return value is then the message's byte).
-enum class HeaderPart { kFirstChunkSize, kContinuationLength, kV2SizeWidth, kContinuationDataSize };
+// kContinuationAddress: as kContinuationLength, with the chunk's address
+// made the undefined address (all bits set; the return value is then the
+// message's byte).
+enum class HeaderPart { kFirstChunkSize, kContinuationLength, kV2SizeWidth, kContinuationDataSize, kContinuationAddress };
 
 inline std::string file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -73,6 +76,9 @@ inline int64_t corrupt_object_header(const std::string& path, uint64_t header, H
     chunk = static_cast<int64_t>(u64_at(b, m + 8));
     if (part == HeaderPart::kContinuationDataSize) {
       b[m + 2] = b[m + 3] = 0;
+      chunk = static_cast<int64_t>(m);
+    } else if (part == HeaderPart::kContinuationAddress) {
+      for (int i = 0; i < 8; ++i) b[m + 8 + i] = static_cast<char>(0xff);
       chunk = static_cast<int64_t>(m);
     }
   }

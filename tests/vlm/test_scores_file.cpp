@@ -239,6 +239,19 @@ TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
                          ": a chunk of 4261412184 bytes at byte " + std::to_string(chunk) + " runs past the end"))
       << e;
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+
+  // Run 7's: a continuation to the undefined address, which passes
+  // libhdf5's end-of-allocation check, its length then allocated
+  ig::write_scores(d / "undefined.h5", toy_scores(2));
+  const int64_t message =
+      ig::test::corrupt_object_header(d / "undefined.h5", root, ig::test::HeaderPart::kContinuationAddress);
+  ASSERT_EQ(message, root + 16);
+  e = error_of([&] { ig::read_scores(d / "undefined.h5"); });
+  EXPECT_TRUE(has(e, "undefined.h5: /: corrupt object header at byte " + std::to_string(root) +
+                         ": the continuation message at byte " + std::to_string(message) +
+                         " gives the undefined address for its chunk of 4261412184 bytes"))
+      << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
 // Python that writes a small scores file at `path` (h5py puts its

@@ -193,8 +193,15 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
                    std::to_string(m.at) + " has " + std::to_string(m.size) + " bytes of data, not " +
                    std::to_string(sizes.address + sizes.length));
         const uint64_t at = decode(m.data, sizes.address), length = decode(m.data + sizes.address, sizes.length);
-        if (undefined(at, sizes.address)) {
-        } else if (v1) {
+        // An undefined address passes libhdf5's end-of-allocation check
+        // (undefined compares as not past it) and the chunk's length is
+        // then allocated (fuzz_scores, Run 7: 2^64 - 1 bytes)
+        if (undefined(at, sizes.address))
+          fail(path, field,
+               "corrupt object header at byte " + std::to_string(header) + ": the continuation message at byte " +
+                   std::to_string(m.at) + " gives the undefined address for its chunk of " + std::to_string(length) +
+                   " bytes");
+        if (v1) {
           chunks.push_back({sizes.base + at, length});
         } else if (!fits(bytes, sizes.base + at, length)) {  // "OCHK", messages, checksum
           past_end(path, field, header, sizes.base + at, length, bytes.size());
