@@ -304,7 +304,8 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
       {"base", {"vlm", "b[t + 12:t + 16] = struct.pack('<I', 1128726984)"}},
       {"name", {"vlm", "b[m + 2:m + 4] = struct.pack('<H', 60000)"}},
       {"data", {"version", "b[t + 4:t + 8] = struct.pack('<I', 12)  # version's int32 made 12 bytes"}},
-      {"bits", {"version", "b[t + 10:t + 12] = struct.pack('<H', 4000)  # its precision made 4000 bits"}}};
+      {"bits", {"version", "b[t + 10:t + 12] = struct.pack('<H', 4000)  # its precision made 4000 bits"}},
+      {"nul", {"vlm", "b[m + 8 + 3] = ord('x')  # vlm's NUL (its name's size is 4)"}}};
   for (const auto& [name, patch] : patches) {
     const std::string part = name;  // a structured binding cannot be captured by the lambda below (C++17)
     ASSERT_EQ(python(patch_attribute_script(d / (part + ".h5"), patch.first, patch.second), d.path.string()), 0)
@@ -316,6 +317,9 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
     } else if (part == "data") {  // libhdf5 would copy 12 bytes out of 8
       EXPECT_TRUE(has(e, "data.h5: attribute version: corrupt attribute message at byte ")) << e;
       EXPECT_TRUE(has(e, ": 1 values of 12 bytes do not fit in its 8 bytes of data")) << e;
+    } else if (part == "nul") {  // libhdf5 would strdup the name past its message (fuzz_scores, Run 7)
+      EXPECT_TRUE(has(e, "nul.h5: attributes: corrupt attribute message at byte ")) << e;
+      EXPECT_TRUE(has(e, ": its name of 4 bytes (with its NUL) has no NUL")) << e;
     } else if (part == "name") {  // libhdf5 would copy 60000 bytes of name out of a message of a few dozen
       EXPECT_TRUE(has(e, "name.h5: attributes: corrupt attribute message at byte ")) << e;
       EXPECT_TRUE(has(e, ": its name, datatype and dataspace take 60")) << e;

@@ -387,8 +387,17 @@ void check_attributes(hid_t owner, const std::string& path) {
       fail(path, "attributes",
            "corrupt attribute message at byte " + std::to_string(m.at) + ": its name, datatype and dataspace take " +
                std::to_string(at_data) + " bytes of its " + std::to_string(m.size));
-    const std::string field = "attribute " + std::string(reinterpret_cast<const char*>(d + at_name),
-                                                         strnlen(reinterpret_cast<const char*>(d + at_name), name_size));
+    const size_t name_length = strnlen(reinterpret_cast<const char*>(d + at_name), name_size);
+    // libhdf5 strdups the name, then compares its length with the stated
+    // size: a name without its NUL inside the message is read past it
+    // (fuzz_scores, Run 7: off the end of an 88-byte chunk)
+    if (name_length + 1 != name_size)
+      fail(path, "attributes",
+           "corrupt attribute message at byte " + std::to_string(m.at) + ": its name of " + std::to_string(name_size) +
+               " bytes (with its NUL) " +
+               (name_length == name_size ? "has no NUL" : "ends after " + std::to_string(name_length) + " bytes"));
+    const std::string field =
+        "attribute " + std::string(reinterpret_cast<const char*>(d + at_name), name_length);
     if (d[0] > 1 && (d[1] & 1)) return true;  // a shared datatype: a reference to one, checked where it is
     // libhdf5 decodes the datatype before the dataspace
     std::string why;
