@@ -16,7 +16,9 @@ namespace ig::test {
 
 // kMessageSize: the symbol table message says 0 bytes of data (libhdf5
 // decodes its addresses anyway).
-enum class SymbolTablePart { kHeapAddress, kHeapDataSegment, kBTreeChild, kHeapSize, kMessageSize };
+// kMessageType: the symbol table message made a null message (type 0), so
+// the root is no longer recognisably a group.
+enum class SymbolTablePart { kHeapAddress, kHeapDataSegment, kBTreeChild, kHeapSize, kMessageSize, kMessageType };
 
 // Returns the byte offset of the structure that now names the undefined
 // address (the symbol table message, the local heap, the B-tree node), or
@@ -53,6 +55,13 @@ inline int64_t corrupt_symbol_table(const std::string& path, SymbolTablePart par
       const size_t m = bytes.find(bytes.substr(80, 16), 96);
       if (m == std::string::npos) return -1;
       bytes[m - 6] = bytes[m - 5] = 0;
+      at = static_cast<int64_t>(m) - 8;
+      break;
+    }
+    case SymbolTablePart::kMessageType: {  // the message header's 2-byte type
+      const size_t m = bytes.find(bytes.substr(80, 16), 96);
+      if (m == std::string::npos) return -1;
+      bytes[m - 8] = bytes[m - 7] = 0;
       at = static_cast<int64_t>(m) - 8;
       break;
     }

@@ -185,6 +185,19 @@ TEST(ScoresFile, ACorruptRootSymbolTableIsAnErrorBeforeItIsAllocated) {
   }
 }
 
+// Run 7's last: a root whose messages libhdf5 cannot classify (here its
+// symbol table message made a null message) cannot be checked, because
+// libhdf5 will not say where its header is, yet libhdf5 would still decode
+// its attributes on a lookup: an error before any lookup.
+TEST(ScoresFile, ARootLibhdf5CannotClassifyIsAnError) {
+  ig::toy::Scratch d("scores_noclass");
+  ig::write_scores(d / "s.h5", toy_scores(2));
+  ASSERT_GE(ig::test::corrupt_symbol_table(d / "s.h5", ig::test::SymbolTablePart::kMessageType), 0);
+  const std::string e = error_of([&] { ig::read_scores(d / "s.h5"); });
+  EXPECT_TRUE(has(e, "s.h5: attributes: cannot read the object header that holds them")) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
 // A dataspace claiming more than the file holds (a fuzzer finding: the
 // shape's product overflowed int64_t) is one line before any allocation.
 TEST(ScoresFile, AShapeTheFileCannotHoldIsAnError) {

@@ -360,10 +360,15 @@ bool dataspace_elements(const unsigned char* d, uint64_t n, size_t length, uint6
 }  // namespace
 
 void check_attributes(hid_t owner, const std::string& path) {
+  // Where libhdf5 cannot say where the header is (it fails to classify
+  // an object without a group's, dataset's or datatype's messages), it
+  // still decodes the header's attribute messages on a lookup: no check,
+  // no lookup (fuzz_scores, Run 7: a root of zeroed messages and an
+  // attribute name strdup'ed past its chunk).
   H5O_info_t info;
   if (H5Oget_info2(owner, &info, H5O_INFO_BASIC) < 0) {
     H5Eclear2(H5E_DEFAULT);
-    return;
+    fail(path, "attributes", "cannot read the object header that holds them (not a group, dataset or datatype?)");
   }
   const Last* file = file_of(owner);
   if (!file) return;
