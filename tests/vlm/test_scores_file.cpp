@@ -318,7 +318,8 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
       {"name", {"vlm", "b[m + 2:m + 4] = struct.pack('<H', 60000)"}},
       {"data", {"version", "b[t + 4:t + 8] = struct.pack('<I', 12)  # version's int32 made 12 bytes"}},
       {"bits", {"version", "b[t + 10:t + 12] = struct.pack('<H', 4000)  # its precision made 4000 bits"}},
-      {"nul", {"vlm", "b[m + 8 + 3] = ord('x')  # vlm's NUL (its name's size is 4)"}}};
+      {"nul", {"vlm", "b[m + 8 + 3] = ord('x')  # vlm's NUL (its name's size is 4)"}},
+      {"vsize", {"vlm", "b[t + 4:t + 8] = struct.pack('<I', 9)  # the string type's size, 16, made 9"}}};
   for (const auto& [name, patch] : patches) {
     const std::string part = name;  // a structured binding cannot be captured by the lambda below (C++17)
     ASSERT_EQ(python(patch_attribute_script(d / (part + ".h5"), patch.first, patch.second), d.path.string()), 0)
@@ -330,6 +331,9 @@ TEST(ScoresFile, ACorruptStringSizeIsAnErrorBeforeItIsAllocated) {
     } else if (part == "data") {  // libhdf5 would copy 12 bytes out of 8
       EXPECT_TRUE(has(e, "data.h5: attribute version: corrupt attribute message at byte ")) << e;
       EXPECT_TRUE(has(e, ": 1 values of 12 bytes do not fit in its 8 bytes of data")) << e;
+    } else if (part == "vsize") {  // libhdf5 would copy 16 bytes out of a buffer of 9 (fuzz_scores, Run 7)
+      EXPECT_TRUE(has(e, "vsize.h5: attribute vlm: corrupt attribute message at byte ")) << e;
+      EXPECT_TRUE(has(e, ": a variable-length datatype of 9 bytes, not 16")) << e;
     } else if (part == "nul") {  // libhdf5 would strdup the name past its message (fuzz_scores, Run 7)
       EXPECT_TRUE(has(e, "nul.h5: attributes: corrupt attribute message at byte ")) << e;
       EXPECT_TRUE(has(e, ": its name of 4 bytes (with its NUL) has no NUL")) << e;

@@ -429,6 +429,13 @@ void check_attributes(hid_t owner, const std::string& path) {
     // 12-byte integer in 8 bytes of data).
     const bool variable = (d[at_type] & 0x0f) == kVariableLengthClass;
     const uint64_t value = variable ? 8 + sizes.address : decode(d + at_type + 4, 4);
+    // libhdf5 sizes the attribute's buffer by the stated size but copies
+    // a variable-length value's stored form (length, heap address, index)
+    // out of it (fuzz_scores, Run 7: 16 bytes read out of 9)
+    if (variable && decode(d + at_type + 4, 4) != value)
+      fail(path, field,
+           "corrupt attribute message at byte " + std::to_string(m.at) + ": a variable-length datatype of " +
+               std::to_string(decode(d + at_type + 4, 4)) + " bytes, not " + std::to_string(value));
     if (value != 0 && count > (m.size - at_data) / value)
       fail(path, field,
            "corrupt attribute message at byte " + std::to_string(m.at) + ": " + std::to_string(count) + " values of " +
