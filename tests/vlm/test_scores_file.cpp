@@ -185,6 +185,41 @@ TEST(ScoresFile, ACorruptRootSymbolTableIsAnErrorBeforeItIsAllocated) {
   }
 }
 
+// Run 7's: a compact dataset (its values inside its layout message) whose
+// compact data is shorter than its values, which libhdf5 reads out of it
+// regardless (a null pointer for 0 bytes). lengths written compact by
+// h5py: layout message version 3, class 0, size 8 (two int32), the values.
+TEST(ScoresFile, ACompactDatasetShorterThanItsValuesIsAnError) {
+  ig::toy::Scratch d("scores_compact");
+  const auto script = [&](const std::string& name, int size) {
+    return "import h5py, numpy as np, struct\n"
+           "p = '" + (d / name) + "'\n"
+           "with h5py.File(p, 'w') as f:\n"
+           "    f['scores'] = np.zeros((2, 1, 1, 6), 'f4')\n"
+           "    dcpl = h5py.h5p.create(h5py.h5p.DATASET_CREATE)\n"
+           "    dcpl.set_layout(h5py.h5d.COMPACT)\n"
+           "    space = h5py.h5s.create_simple((2,))\n"
+           "    ds = h5py.h5d.create(f.id, b'lengths', h5py.h5t.STD_I32LE, space, dcpl=dcpl)\n"
+           "    ds.write(h5py.h5s.ALL, h5py.h5s.ALL, np.array([6, 5], 'i4'))\n"
+           "    f.attrs['version'] = np.int32(1)\n"
+           "    at = h5py.h5o.get_info(f['lengths'].id).addr\n"
+           "b = bytearray(open(p, 'rb').read())\n"
+           "i = b.index(bytes([3, 0, 8, 0, 6, 0, 0, 0, 5, 0, 0, 0]), at)\n"
+           "b[i + 2:i + 4] = struct.pack('<H', " + std::to_string(size) + ")\n"
+           "open(p, 'wb').write(b)\n";
+  };
+  ASSERT_EQ(python(script("ok.h5", 8), d.path.string()), 0);
+  EXPECT_EQ(ig::read_scores(d / "ok.h5").lengths, (std::vector<int>{6, 5}));
+  for (const int size : {0, 4}) {
+    const std::string name = "c" + std::to_string(size) + ".h5";
+    ASSERT_EQ(python(script(name, size), d.path.string()), 0);
+    const std::string e = error_of([&] { ig::read_scores(d / name); });
+    EXPECT_TRUE(has(e, name + ": lengths: corrupt layout message at byte ")) << e;
+    EXPECT_TRUE(has(e, ": compact data of " + std::to_string(size) + " bytes for 2 values of 4 bytes")) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
 // Run 7's last: a root whose messages libhdf5 cannot classify (here its
 // symbol table message made a null message) cannot be checked, because
 // libhdf5 will not say where its header is, yet libhdf5 would still decode

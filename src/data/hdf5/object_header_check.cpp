@@ -57,7 +57,27 @@ bool fits(const FileBytes& bytes, uint64_t start, uint64_t size) {
 
 uint64_t pad8(uint64_t n) { return (n + 7) / 8 * 8; }
 
+// Elements of a dataspace message: version 1 (version, rank, flags, 5
+// reserved, then the sizes) or 2 (version, rank, flags, type: 0 scalar,
+// 1 simple, 2 null, then the sizes). False where it cannot be read.
+bool dataspace_elements(const unsigned char* d, uint64_t n, size_t length, uint64_t* count) {
+  if (n < 4 || (d[0] != 1 && d[0] != 2)) return false;
+  const unsigned rank = d[1];
+  const uint64_t dims = d[0] == 1 ? 8 : 4;
+  if (d[0] == 2 && d[3] == 2) return *count = 0, true;
+  if (dims + rank * length > n) return false;
+  *count = 1;
+  for (unsigned r = 0; r < rank; ++r) {
+    const uint64_t e = decode(d + dims + r * length, length);
+    if (e != 0 && *count > (uint64_t{1} << 32) / e) return false;  // left to libhdf5
+    *count *= e;
+  }
+  return true;
+}
+
+constexpr uint16_t kDataspaceMessage = 0x01;
 constexpr uint16_t kDatatypeMessage = 0x03;
+constexpr uint16_t kLayoutMessage = 0x08;
 constexpr unsigned kSharedMessageFlag = 0x02;
 constexpr unsigned kMaxTypeDepth = 16;  // a deeper nesting is refused (none is written by anything we know)
 
@@ -217,14 +237,33 @@ bool for_each_message(FileBytes& bytes, const FormatSizes& sizes, uint64_t heade
 
 void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t header, const std::string& path,
                          const std::string& field) {
+  // a dataset's elements and their size, and its compact data's size
+  uint64_t elements = 0, value = 0, compact = 0, layout = 0;
+  bool has_space = false;
   for_each_message(bytes, sizes, header, path, field, [&](const HeaderMessage& m) {
     // a dataset's (or committed datatype's) own datatype; a shared one is
     // a reference to where it is
     std::string why;
     if (m.type == kDatatypeMessage && !(m.flags & kSharedMessageFlag) && datatype_end(m.data, m.size, 0, &why) == 0)
       fail(path, field, "corrupt datatype message at byte " + std::to_string(m.at) + ": " + why);
+    if (m.type == kDatatypeMessage && !(m.flags & kSharedMessageFlag)) value = decode(m.data + 4, 4);
+    if (m.type == kDataspaceMessage && !(m.flags & kSharedMessageFlag))
+      has_space = dataspace_elements(m.data, m.size, sizes.length, &elements);
+    // A layout message of version 3 or 4: version, class (0 compact),
+    // then for compact data its size (2) and the data
+    if (m.type == kLayoutMessage && m.size >= 4 && (m.data[0] == 3 || m.data[0] == 4) && m.data[1] == 0) {
+      compact = decode(m.data + 2, 2);
+      layout = m.at;
+    }
     return true;
   });
+  // libhdf5 reads a compact dataset's values out of its compact data
+  // without comparing their sizes (fuzz_scores, Run 7: 18 int32 values
+  // read out of 0 bytes, through a null pointer)
+  if (layout != 0 && has_space && value != 0 && elements > compact / value)
+    fail(path, field,
+         "corrupt layout message at byte " + std::to_string(layout) + ": compact data of " + std::to_string(compact) +
+             " bytes for " + std::to_string(elements) + " values of " + std::to_string(value) + " bytes");
 }
 
 void check_root_object_header(const std::string& path) {
@@ -338,24 +377,6 @@ namespace {
 
 constexpr uint16_t kAttributeMessage = 0x0C;
 constexpr unsigned kVariableLengthClass = 9;
-
-// Elements of a dataspace message: version 1 (version, rank, flags, 5
-// reserved, then the sizes) or 2 (version, rank, flags, type: 0 scalar,
-// 1 simple, 2 null, then the sizes). False where it cannot be read.
-bool dataspace_elements(const unsigned char* d, uint64_t n, size_t length, uint64_t* count) {
-  if (n < 4 || (d[0] != 1 && d[0] != 2)) return false;
-  const unsigned rank = d[1];
-  const uint64_t dims = d[0] == 1 ? 8 : 4;
-  if (d[0] == 2 && d[3] == 2) return *count = 0, true;
-  if (dims + rank * length > n) return false;
-  *count = 1;
-  for (unsigned r = 0; r < rank; ++r) {
-    const uint64_t e = decode(d + dims + r * length, length);
-    if (e != 0 && *count > (uint64_t{1} << 32) / e) return false;  // left to libhdf5
-    *count *= e;
-  }
-  return true;
-}
 
 }  // namespace
 
