@@ -191,7 +191,7 @@ TEST(ScoresFile, ACorruptRootSymbolTableIsAnErrorBeforeItIsAllocated) {
 // h5py: layout message version 3, class 0, size 8 (two int32), the values.
 TEST(ScoresFile, ACompactDatasetShorterThanItsValuesIsAnError) {
   ig::toy::Scratch d("scores_compact");
-  const auto script = [&](const std::string& name, int size) {
+  const auto script = [&](const std::string& name, const std::string& patch) {
     return "import h5py, numpy as np, struct\n"
            "p = '" + (d / name) + "'\n"
            "with h5py.File(p, 'w') as f:\n"
@@ -205,17 +205,25 @@ TEST(ScoresFile, ACompactDatasetShorterThanItsValuesIsAnError) {
            "    at = h5py.h5o.get_info(f['lengths'].id).addr\n"
            "b = bytearray(open(p, 'rb').read())\n"
            "i = b.index(bytes([3, 0, 8, 0, 6, 0, 0, 0, 5, 0, 0, 0]), at)\n"
-           "b[i + 2:i + 4] = struct.pack('<H', " + std::to_string(size) + ")\n"
+           "" + patch + "\n"
            "open(p, 'wb').write(b)\n";
   };
-  ASSERT_EQ(python(script("ok.h5", 8), d.path.string()), 0);
+  const auto size = [](int n) { return "b[i + 2:i + 4] = struct.pack('<H', " + std::to_string(n) + ")"; };
+  ASSERT_EQ(python(script("ok.h5", size(8)), d.path.string()), 0);
   EXPECT_EQ(ig::read_scores(d / "ok.h5").lengths, (std::vector<int>{6, 5}));
-  for (const int size : {0, 4}) {
-    const std::string name = "c" + std::to_string(size) + ".h5";
-    ASSERT_EQ(python(script(name, size), d.path.string()), 0);
+  // the size 0 or 4; 60000 (past the message); the message made version 1
+  // (rank 0, class 0, 5 reserved, a 4-byte size of 0: the fuzzer's second)
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {size(0), ": compact data of 0 bytes for 2 values of 4 bytes"},
+      {size(4), ": compact data of 4 bytes for 2 values of 4 bytes"},
+      {size(60000), ": its compact data of 60000 bytes runs past its 16 bytes"},
+      {"b[i:i + 12] = bytes([1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0])", ": compact data of 0 bytes for 2 values of 4 bytes"}};
+  for (size_t c = 0; c < cases.size(); ++c) {
+    const std::string name = "c" + std::to_string(c) + ".h5";
+    ASSERT_EQ(python(script(name, cases[c].first), d.path.string()), 0);
     const std::string e = error_of([&] { ig::read_scores(d / name); });
     EXPECT_TRUE(has(e, name + ": lengths: corrupt layout message at byte ")) << e;
-    EXPECT_TRUE(has(e, ": compact data of " + std::to_string(size) + " bytes for 2 values of 4 bytes")) << e;
+    EXPECT_TRUE(has(e, cases[c].second)) << e;
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
 }

@@ -249,11 +249,22 @@ void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t he
     if (m.type == kDatatypeMessage && !(m.flags & kSharedMessageFlag)) value = decode(m.data + 4, 4);
     if (m.type == kDataspaceMessage && !(m.flags & kSharedMessageFlag))
       has_space = dataspace_elements(m.data, m.size, sizes.length, &elements);
-    // A layout message of version 3 or 4: version, class (0 compact),
-    // then for compact data its size (2) and the data
-    if (m.type == kLayoutMessage && m.size >= 4 && (m.data[0] == 3 || m.data[0] == 4) && m.data[1] == 0) {
-      compact = decode(m.data + 2, 2);
-      layout = m.at;
+    // A layout message for compact data (class 0): versions 3-4: version,
+    // class, the data's size (2), the data; versions 1-2: version, rank,
+    // class, 5 reserved, rank x 4 bytes of dimensions, the size (4), the
+    // data. libhdf5 copies the data out by the size, unchecked.
+    if (m.type == kLayoutMessage && m.size >= 3) {
+      const unsigned version = m.data[0];
+      const bool v3 = version == 3 || version == 4, v1 = version == 1 || version == 2;
+      if ((v3 && m.data[1] == 0) || (v1 && m.data[2] == 0)) {
+        const uint64_t at_size = v3 ? 2 : 8 + 4 * uint64_t{m.data[1]}, width = v3 ? 2 : 4;
+        layout = m.at;
+        if (at_size + width > m.size || (compact = decode(m.data + at_size, width)) > m.size - at_size - width)
+          fail(path, field,
+               "corrupt layout message at byte " + std::to_string(m.at) + ": its compact data" +
+                   (at_size + width > m.size ? "'s size" : " of " + std::to_string(compact) + " bytes") +
+                   " runs past its " + std::to_string(m.size) + " bytes");
+      }
     }
     return true;
   });
