@@ -34,6 +34,13 @@ const std::string kEdge = std::string(IG_SHARED_DIR) + "/fixtures/real-demos/edg
 
 nlohmann::json env_info() { return {{"env_id", "PickCube-v0"}, {"max_episode_steps", 200}, {"env_kwargs", nlohmann::json::object()}}; }
 
+// A copy of ManiSkill2's file in dir, writable (the fixture is read-only),
+// for a test to corrupt: dir / "t.h5".
+void copy_real_writable(const TempDir& dir) {
+  fs::copy_file(kReal, dir / "t.h5");
+  fs::permissions(dir / "t.h5", fs::perms::owner_write, fs::perm_options::add);
+}
+
 void write_file(const std::string& path, std::vector<ig::Episode> eps) {
   ig::DemoWriter w(path, env_info());
   for (auto& e : eps) w.append(e);
@@ -425,8 +432,7 @@ TEST(DemoFile, AnUndefinedAddressInAnOldStyleGroupIsAnErrorNotACrash) {
   };
   for (const auto& [part, expect] : cases) {
     TempDir dir("stab");
-    fs::copy_file(kReal, dir / "t.h5");
-    fs::permissions(dir / "t.h5", fs::perms::owner_write, fs::perm_options::add);
+    copy_real_writable(dir);
     const int64_t at = ig::test::corrupt_symbol_table(dir / "t.h5", part);
     ASSERT_GE(at, 0);
     char want[200];
@@ -450,8 +456,7 @@ TEST(DemoFile, AnObjectHeaderChunkPastTheEndIsAnErrorBeforeItIsAllocated) {
   // the root's header is version 1 in ManiSkill2's file, traj_0's version 2
   for (const Part part : {Part::kFirstChunkSize, Part::kContinuationLength, Part::kV2SizeWidth}) {
     TempDir dir("ohdr");
-    fs::copy_file(kReal, dir / "t.h5");
-    fs::permissions(dir / "t.h5", fs::perms::owner_write, fs::perm_options::add);
+    copy_real_writable(dir);
     int64_t header = ig::test::root_object_header(dir / "t.h5");
     std::string field = "/";
     if (part == Part::kV2SizeWidth) {
@@ -482,8 +487,7 @@ TEST(DemoFile, AnObjectHeaderChunkPastTheEndIsAnErrorBeforeItIsAllocated) {
 // the root's 4 GiB continuation through (fuzz_demo_h5, Run 7: base 179).
 TEST(DemoFile, TheStoredBaseAddressIsIgnoredAsLibhdf5IgnoresIt) {
   TempDir dir("obase");
-  fs::copy_file(kReal, dir / "t.h5");
-  fs::permissions(dir / "t.h5", fs::perms::owner_write, fs::perm_options::add);
+  copy_real_writable(dir);
   const int64_t header = ig::test::root_object_header(dir / "t.h5");
   ASSERT_GT(header, 0);
   uint64_t size = 0;
@@ -508,8 +512,7 @@ TEST(DemoFile, TheStoredBaseAddressIsIgnoredAsLibhdf5IgnoresIt) {
 // chunk (fuzz_demo_h5: 171 GB at the root, while the file opened).
 TEST(DemoFile, AContinuationMessageTooShortForItsChunkIsAnErrorBeforeItIsAllocated) {
   TempDir dir("ocont");
-  fs::copy_file(kReal, dir / "t.h5");
-  fs::permissions(dir / "t.h5", fs::perms::owner_write, fs::perm_options::add);
+  copy_real_writable(dir);
   const int64_t header = ig::test::root_object_header(dir / "t.h5");
   ASSERT_GT(header, 0);
   const int64_t message = ig::test::corrupt_object_header(dir / "t.h5", header, ig::test::HeaderPart::kContinuationDataSize);

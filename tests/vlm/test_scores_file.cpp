@@ -260,6 +260,24 @@ TEST(ScoresFile, AShapeTheFileCannotHoldIsAnError) {
   }
 }
 
+// Python that writes a small scores file at `path`, finds `lengths`' int32
+// datatype message (class 0, version 1: 0x10; signed; size 4; offset 0,
+// precision 32) in its own object header at byte i of its bytes b, runs
+// `patch` on them and writes them back.
+static std::string patch_lengths_type_script(const std::string& path, const std::string& patch) {
+  return "import h5py, numpy as np, struct\n"
+         "p = '" + path + "'\n"
+         "with h5py.File(p, 'w') as f:\n"
+         "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
+         "    f['lengths'] = np.array([6], 'i4')\n"
+         "    f.attrs['version'] = np.int32(1)\n"
+         "    at = h5py.h5o.get_info(f['lengths'].id).addr\n"
+         "b = bytearray(open(p, 'rb').read())\n"
+         "i = b.index(bytes([0x10, 8, 0, 0, 4, 0, 0, 0, 0, 0, 32, 0]), at)\n"
+         "" + patch + "\n"
+         "open(p, 'wb').write(b)\n";
+}
+
 // What the fuzzer's out-of-memory inputs were: a value size libhdf5 would
 // allocate a conversion buffer for, and an object header chunk it would
 // allocate before reading: both one line first (data/hdf5/h5_io.h,
@@ -268,17 +286,7 @@ TEST(ScoresFile, ACorruptDatatypeOrHeaderSizeIsAnErrorBeforeItIsAllocated) {
   ig::toy::Scratch d("scores_alloc");
   // lengths' int32 datatype message (class 0, version 1, signed; size 4;
   // offset 0, precision 32) in its own object header, its size made 3388997636
-  ASSERT_EQ(python("import h5py, numpy as np, struct\n"
-                   "p = '" + (d / "type.h5") + "'\n"
-                   "with h5py.File(p, 'w') as f:\n"
-                   "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
-                   "    f['lengths'] = np.array([6], 'i4')\n"
-                   "    f.attrs['version'] = np.int32(1)\n"
-                   "    at = h5py.h5o.get_info(f['lengths'].id).addr\n"
-                   "b = bytearray(open(p, 'rb').read())\n"
-                   "i = b.index(bytes([0x10, 8, 0, 0, 4, 0, 0, 0, 0, 0, 32, 0]), at)\n"
-                   "b[i + 4:i + 8] = struct.pack('<I', 3388997636)\n"
-                   "open(p, 'wb').write(b)\n",
+  ASSERT_EQ(python(patch_lengths_type_script(d / "type.h5", "b[i + 4:i + 8] = struct.pack('<I', 3388997636)"),
                    d.path.string()),
             0);
   std::string e = error_of([&] { ig::read_scores(d / "type.h5"); });
@@ -423,17 +431,7 @@ TEST(ScoresFile, ADatatypeClaimingMoreThanItHoldsIsAnError) {
 
   // lengths' int32 datatype message (class 0, version 1: 0x10; signed) made
   // class 8 with 511 members: its "base type" is the 8 bytes after
-  ASSERT_EQ(python("import h5py, numpy as np, struct\n"
-                   "p = '" + (d / "dataset.h5") + "'\n"
-                   "with h5py.File(p, 'w') as f:\n"
-                   "    f['scores'] = np.zeros((1, 1, 1, 6), 'f4')\n"
-                   "    f['lengths'] = np.array([6], 'i4')\n"
-                   "    f.attrs['version'] = np.int32(1)\n"
-                   "    at = h5py.h5o.get_info(f['lengths'].id).addr\n"
-                   "b = bytearray(open(p, 'rb').read())\n"
-                   "i = b.index(bytes([0x10, 8, 0, 0, 4, 0, 0, 0, 0, 0, 32, 0]), at)\n"
-                   "b[i:i + 3] = bytes([0x18, 0xff, 0x01])\n"
-                   "open(p, 'wb').write(b)\n",
+  ASSERT_EQ(python(patch_lengths_type_script(d / "dataset.h5", "b[i:i + 3] = bytes([0x18, 0xff, 0x01])"),
                    d.path.string()),
             0);
   const std::string e = error_of([&] { ig::read_scores(d / "dataset.h5"); });

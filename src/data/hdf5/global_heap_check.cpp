@@ -38,6 +38,28 @@ std::string walk(const std::vector<unsigned char>& c, size_t length_bytes, uint6
   return "";
 }
 
+// The size of the collection at byte `at`; 0 where libhdf5 would refuse
+// it itself (no signature, another version, smaller than its header).
+uint64_t collection_size(FileBytes& bytes, uint64_t at, size_t length_bytes) {
+  const uint64_t header = 8 + length_bytes;
+  std::vector<unsigned char> h;
+  if (!bytes.read(at, header, &h) || !std::equal(h.begin(), h.begin() + 4, "GCOL") || h[4] != 1) return 0;
+  const uint64_t size = decode(&h[8], length_bytes);
+  return size < header ? 0 : size;
+}
+
+// Walks the collection at byte `at` (its bytes c), throwing where libhdf5's
+// walk would not end or would read past it.
+void walk_or_fail(const std::vector<unsigned char>& c, size_t length_bytes, uint64_t at, const std::string& path,
+                  const std::string& field, std::map<uint64_t, uint64_t>* objects = nullptr) {
+  uint64_t object = 0;
+  const std::string why = walk(c, length_bytes, &object, objects);
+  if (!why.empty())
+    fail(path, field,
+         "corrupt global heap collection at byte " + std::to_string(at) + ": " + why + " (at byte " +
+             std::to_string(at + object) + ")");
+}
+
 }  // namespace
 
 void check_global_heaps(hid_t file, const std::string& path, const std::string& field) {
@@ -61,12 +83,10 @@ void check_global_heaps(hid_t file, const std::string& path, const std::string& 
       found.push_back(start + static_cast<uint64_t>(s - b));
     if (start + got >= bytes.size()) break;
   }
-  const uint64_t header = 8 + length_bytes;
-  std::vector<unsigned char> h, c;
+  std::vector<unsigned char> c;
   for (const uint64_t at : found) {
-    if (!bytes.read(at, header, &h)) continue;
-    if (h[4] != 1) continue;  // not version 1: libhdf5 refuses it with an error
-    const uint64_t size = decode(&h[8], length_bytes);
+    const uint64_t size = collection_size(bytes, at, length_bytes);
+    if (size == 0) continue;  // libhdf5 refuses it with an error
     // libhdf5 checks that a collection ends inside the file (its end of
     // allocation) as address + size, which wraps for a size near 2^64 and
     // passes: it then asks realloc for that size (fuzz_scores, Run 7:
@@ -78,34 +98,22 @@ void check_global_heaps(hid_t file, const std::string& path, const std::string& 
       fail(path, field,
            "corrupt global heap collection at byte " + std::to_string(at) + ": a size of " + std::to_string(size) +
                " bytes (libhdf5 would try to allocate it)");
-    if (size < header || !bytes.read(at, size, &c)) continue;
-    uint64_t object = 0;
-    const std::string why = walk(c, length_bytes, &object);
-    if (!why.empty())
-      fail(path, field,
-           "corrupt global heap collection at byte " + std::to_string(at) + ": " + why + " (at byte " +
-               std::to_string(at + object) + ")");
+    if (!bytes.read(at, size, &c)) continue;
+    walk_or_fail(c, length_bytes, at, path, field);
   }
 }
 
 void check_global_heap_object(FileBytes& bytes, const FormatSizes& sizes, uint64_t address, uint64_t index,
                               uint64_t most, const std::string& path, const std::string& field) {
-  const uint64_t header = 8 + sizes.length;
-  std::vector<unsigned char> c;
   if (sizes.length < 1 || sizes.length > 8 || sizes.base > bytes.size() || address > bytes.size() - sizes.base)
     return;
   const uint64_t at = sizes.base + address;
-  if (!bytes.read(at, header, &c) || !std::equal(c.begin(), c.begin() + 4, "GCOL") || c[4] != 1)
-    return;  // libhdf5 refuses a collection without its signature or of another version
-  const uint64_t size = decode(&c[8], sizes.length);
-  if (size < header || !bytes.read(at, size, &c)) return;  // past the end: libhdf5 refuses it (or check_global_heaps)
+  const uint64_t size = collection_size(bytes, at, sizes.length);
+  std::vector<unsigned char> c;
+  // none, or past the end: libhdf5 refuses it (a size that wraps: check_global_heaps)
+  if (size == 0 || !bytes.read(at, size, &c)) return;
   std::map<uint64_t, uint64_t> objects;
-  uint64_t object = 0;
-  const std::string why = walk(c, sizes.length, &object, &objects);
-  if (!why.empty())  // as check_global_heaps says it
-    fail(path, field,
-         "corrupt global heap collection at byte " + std::to_string(at) + ": " + why + " (at byte " +
-             std::to_string(at + object) + ")");
+  walk_or_fail(c, sizes.length, at, path, field, &objects);
   const std::string where = "corrupt global heap reference: the value names object " + std::to_string(index) +
                             " of the collection at byte " + std::to_string(at);
   const auto it = objects.find(index);

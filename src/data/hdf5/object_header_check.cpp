@@ -243,12 +243,14 @@ void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t he
   for_each_message(bytes, sizes, header, path, field, [&](const HeaderMessage& m) {
     // a dataset's (or committed datatype's) own datatype; a shared one is
     // a reference to where it is
-    std::string why;
-    if (m.type == kDatatypeMessage && !(m.flags & kSharedMessageFlag) && datatype_end(m.data, m.size, 0, &why) == 0)
-      fail(path, field, "corrupt datatype message at byte " + std::to_string(m.at) + ": " + why);
-    if (m.type == kDatatypeMessage && !(m.flags & kSharedMessageFlag)) value = decode(m.data + 4, 4);
-    if (m.type == kDataspaceMessage && !(m.flags & kSharedMessageFlag))
-      has_space = dataspace_elements(m.data, m.size, sizes.length, &elements);
+    const bool own = !(m.flags & kSharedMessageFlag);
+    if (m.type == kDatatypeMessage && own) {
+      std::string why;
+      if (datatype_end(m.data, m.size, 0, &why) == 0)
+        fail(path, field, "corrupt datatype message at byte " + std::to_string(m.at) + ": " + why);
+      value = decode(m.data + 4, 4);
+    }
+    if (m.type == kDataspaceMessage && own) has_space = dataspace_elements(m.data, m.size, sizes.length, &elements);
     // A layout message for compact data (class 0): versions 3-4: version,
     // class, the data's size (2), the data; versions 1-2: version, rank,
     // class, 5 reserved, rank x 4 bytes of dimensions, the size (4), the
@@ -258,12 +260,12 @@ void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t he
       const bool v3 = version == 3 || version == 4, v1 = version == 1 || version == 2;
       if ((v3 && m.data[1] == 0) || (v1 && m.data[2] == 0)) {
         const uint64_t at_size = v3 ? 2 : 8 + 4 * uint64_t{m.data[1]}, width = v3 ? 2 : 4;
+        const std::string where = "corrupt layout message at byte " + std::to_string(m.at) + ": its compact data";
+        const std::string past = " runs past its " + std::to_string(m.size) + " bytes";
+        if (at_size + width > m.size) fail(path, field, where + "'s size" + past);
+        compact = decode(m.data + at_size, width);
+        if (compact > m.size - at_size - width) fail(path, field, where + " of " + std::to_string(compact) + " bytes" + past);
         layout = m.at;
-        if (at_size + width > m.size || (compact = decode(m.data + at_size, width)) > m.size - at_size - width)
-          fail(path, field,
-               "corrupt layout message at byte " + std::to_string(m.at) + ": its compact data" +
-                   (at_size + width > m.size ? "'s size" : " of " + std::to_string(compact) + " bytes") +
-                   " runs past its " + std::to_string(m.size) + " bytes");
       }
     }
     return true;
@@ -460,14 +462,14 @@ void check_attributes(hid_t owner, const std::string& path) {
     // index), copied out of the message as unchecked (fuzz_scores: a
     // 12-byte integer in 8 bytes of data).
     const bool variable = (d[at_type] & 0x0f) == kVariableLengthClass;
-    const uint64_t value = variable ? 8 + sizes.address : decode(d + at_type + 4, 4);
+    const uint64_t value = decode(d + at_type + 4, 4);
     // libhdf5 sizes the attribute's buffer by the stated size but copies
     // a variable-length value's stored form (length, heap address, index)
     // out of it (fuzz_scores, Run 7: 16 bytes read out of 9)
-    if (variable && decode(d + at_type + 4, 4) != value)
+    if (variable && value != 8 + sizes.address)
       fail(path, field,
            "corrupt attribute message at byte " + std::to_string(m.at) + ": a variable-length datatype of " +
-               std::to_string(decode(d + at_type + 4, 4)) + " bytes, not " + std::to_string(value));
+               std::to_string(value) + " bytes, not " + std::to_string(8 + sizes.address));
     if (value != 0 && count > (m.size - at_data) / value)
       fail(path, field,
            "corrupt attribute message at byte " + std::to_string(m.at) + ": " + std::to_string(count) + " values of " +
