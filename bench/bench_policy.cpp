@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   const char* src = std::getenv("COTPC_SRC");
 
   std::printf("### Training speed: cotpc, PickCube shapes (S 51, A 8, K 2, context 60), %d threads\n\n", threads);
-  std::printf("Median s/step of %s rounds; ours: mallopt thresholds 1 GiB + OMP_WAIT_POLICY=PASSIVE; the "
+  std::printf("Per round the median s/step of a few steps, the fastest of %s rounds; ours: mallopt thresholds 1 GiB + OMP_WAIT_POLICY=PASSIVE; the "
               "reference: the same through MALLOC_*_THRESHOLD_ and OMP_WAIT_POLICY.\n\n",
               std::to_string(rounds).c_str());
   std::printf("| batch | ours s/step | ours samples/s | reference s/step | reference samples/s | ours / reference |\n");
@@ -109,8 +109,11 @@ int main(int argc, char** argv) {
     }
     const double o = *std::min_element(ours.begin(), ours.end());
     if (ref.empty() || *std::min_element(ref.begin(), ref.end()) < 0) {
-      std::printf("| %lld | %.3f | %.1f | (not run: set COTPC_SRC) | | |\n", static_cast<long long>(batch), o,
-                  static_cast<double>(batch) / o);
+      // Unset, or set and failed (most often: no python3-torch under /usr/bin/python3).
+      const char* why = ref.empty() ? "(not run: set COTPC_SRC)"
+                                    : "(failed: bench/reference_cotpc_speed.py needs Debian's python3-torch)";
+      std::printf("| %lld | %.3f | %.1f | %s | | |\n", static_cast<long long>(batch), o,
+                  static_cast<double>(batch) / o, why);
     } else {
       const double rr = *std::min_element(ref.begin(), ref.end());
       std::printf("| %lld | %.3f | %.1f | %.3f | %.1f | %.2fx |\n", static_cast<long long>(batch), o,
