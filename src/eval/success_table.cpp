@@ -168,6 +168,8 @@ std::string format_markdown(const std::vector<SuccessTable>& tables) {
         char b[64];
         if (cell.n == 0)
           std::snprintf(b, sizeof b, " – |");
+        else if (cell.n == 1)  // one run has no spread: "± 0.0" would claim one
+          std::snprintf(b, sizeof b, " %.1f (n 1) |", cell.mean);
         else
           std::snprintf(b, sizeof b, " %.1f ± %.1f (n %d) |", cell.mean, cell.spread, cell.n);
         s += b;

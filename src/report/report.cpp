@@ -124,9 +124,9 @@ std::string build_report(const ReportOptions& o) {
     h += section("policy", "Policies",
                  "The paper's success tables, the numbers of <code>infoground policy table --json</code> on the same "
                  "results files: success % (a sub-task's rate for Peg grasp and align), mean ± sample standard "
-                 "deviation over runs (a run: one model directory on one split, at its newest evaluated "
-                 "checkpoint), n runs. Then the learning curves: success % at every evaluated checkpoint, mean "
-                 "over the runs at that step (each run's own point shown faintly).",
+                 "deviation over runs (none for a single run; a run: one model directory on one split, at its "
+                 "newest evaluated checkpoint), n runs. Then the learning curves: success % at every evaluated "
+                 "checkpoint, mean over the runs at that step (each run's own point shown faintly).",
                  success_tables_html(tables) + chart_div("chart-learning"));
   h += "</main>\n<footer>infoground " + std::string(INFOGROUND_VERSION) + " · charts: Vega " + lib.vega.version +
        ", Vega-Lite " + lib.vega_lite.version + ", vega-embed " + lib.vega_embed.version + "</footer>\n";

@@ -28,7 +28,7 @@ std::string montages_html(const GroundingResults& g, const ConceptSpec& spec, co
                           KeyFrames& frames);
 
 // The paper's success tables (eval/success_table.h, the numbers of
-// `policy table --json`), one HTML table each, a cell "mean ± spread (n N)"
+// `policy table --json`), one HTML table each, a cell "mean ± spread (n N)" ("mean (n 1)" for one run)
 // in success %. As `policy table` prints them: tables no result reached are
 // left out, and so are columns no result reached.
 // data-check "p|<table number>|<method>|<column>|<mean, spread or n>".

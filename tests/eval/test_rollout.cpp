@@ -221,6 +221,7 @@ TEST(SuccessTable, MeanAndSpreadOverRunsAtTheirNewestCheckpoint) {
   EXPECT_EQ(all[0].cells[1][0].n, 3);
   const auto md = eval::format_markdown(t);
   EXPECT_NE(md.find("| CoTPC (infoground) | 75.0 ± 35.4 (n 2) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| DT | 25.0 (n 1) |"), std::string::npos) << md;  // one run: no spread
   const auto j = eval::tables_to_json(t);
   EXPECT_DOUBLE_EQ(j[0]["rows"][1]["cells"]["PickCube"]["mean"].get<double>(), 75.0);
 }

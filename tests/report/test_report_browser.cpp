@@ -257,21 +257,24 @@ TEST_F(ReportBrowser, PolicyResultsAddSuccessTablesAndLearningCurves) {
   const ProgramRun t = run("policy table --json --results" + results);
   ASSERT_EQ(t.code, 0) << t.err;
   const json tables = json::parse(t.out);
-  size_t cells = 0;
+  size_t cells = 0, spreads = 0;
   for (size_t ti = 0; ti < tables.size(); ++ti)
     for (const auto& row : tables[ti]["rows"])
       for (const auto& [col, cell] : row["cells"].items()) {
         const std::string key = "p|" + std::to_string(ti + 1) + "|" + row["method"].get<std::string>() + "|" + col + "|";
         ASSERT_TRUE(c.numbers.count(key + "mean")) << key;
         expect_shown(key + "mean", c.numbers.at(key + "mean"), cell["mean"].get<double>());
-        expect_shown(key + "spread", c.numbers.at(key + "spread"), cell["spread"].get<double>());
+        if (cell["n"].get<int>() > 1) {  // one run: no spread shown
+          expect_shown(key + "spread", c.numbers.at(key + "spread"), cell["spread"].get<double>());
+          ++spreads;
+        }
         EXPECT_EQ(c.numbers.at(key + "n"), std::to_string(cell["n"].get<int>())) << key;
         ++cells;
       }
   EXPECT_EQ(cells, 10u) << t.out;  // tests/report/policy_runs.h: 4 + 1 + 2 + 3 cells in Tables 1-4
   size_t shown = 0;
   for (const auto& [key, text] : c.numbers) shown += key.rfind("p|", 0) == 0 ? 1 : 0;
-  EXPECT_EQ(shown, 3 * cells);
+  EXPECT_EQ(shown, 2 * cells + spreads);
 }
 
 TEST_F(ReportBrowser, FramesAreReRenderedByReplayWhenTheFileHasNone) {

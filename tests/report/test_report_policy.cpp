@@ -46,18 +46,25 @@ TEST(ReportPolicy, SuccessTablesShowThePolicyTableNumbers) {
   const auto numbers = shown(report::success_tables_html(tables));
   // Every cell of `policy table --json`, as the page shows it (one decimal).
   const auto j = eval::tables_to_json(tables);
-  size_t cells = 0;
+  size_t cells = 0, spreads = 0;
   for (size_t t = 0; t < j.size(); ++t)
     for (const auto& row : j[t]["rows"])
       for (const auto& [col, cell] : row["cells"].items()) {
         const std::string key = "p|" + std::to_string(t + 1) + "|" + row["method"].get<std::string>() + "|" + col + "|";
         ASSERT_TRUE(numbers.count(key + "mean")) << key;
         EXPECT_EQ(numbers.at(key + "mean"), report::fixed(cell["mean"].get<double>(), 1)) << key;
-        EXPECT_EQ(numbers.at(key + "spread"), report::fixed(cell["spread"].get<double>(), 1)) << key;
+        if (cell["n"].get<int>() > 1) {  // one run: no spread shown
+          EXPECT_EQ(numbers.at(key + "spread"), report::fixed(cell["spread"].get<double>(), 1)) << key;
+          ++spreads;
+        } else {
+          EXPECT_EQ(numbers.count(key + "spread"), 0u) << key;
+        }
         EXPECT_EQ(numbers.at(key + "n"), std::to_string(cell["n"].get<int>())) << key;
         ++cells;
       }
-  EXPECT_EQ(numbers.size(), 3 * cells) << "a number shown that policy table does not give";
+  EXPECT_GT(spreads, 0u);
+  EXPECT_LT(spreads, cells);
+  EXPECT_EQ(numbers.size(), 2 * cells + spreads) << "a number shown that policy table does not give";
   // By hand: newest checkpoints of ig_s0 and ig_s1, 15 and 13 of 20.
   EXPECT_EQ(numbers.at("p|1|CoTPC (infoground)|PickCube|mean"), "70.0");
   EXPECT_EQ(numbers.at("p|1|CoTPC (infoground)|PickCube|spread"), report::fixed(std::sqrt(2 * 25.0), 1));
