@@ -95,8 +95,9 @@ int main(int argc, char** argv) {
   const char* src = std::getenv("COTPC_SRC");
 
   std::printf("### Training speed: cotpc, PickCube shapes (S 51, A 8, K 2, context 60), %d threads\n\n", threads);
-  std::printf("Per round the median s/step of a few steps, the fastest of %s rounds; ours: mallopt thresholds 1 GiB + OMP_WAIT_POLICY=PASSIVE; the "
-              "reference: the same through MALLOC_*_THRESHOLD_ and OMP_WAIT_POLICY.\n\n",
+  std::printf("Per round the median s/step of a few steps, the fastest of %s rounds; ours: mallopt thresholds "
+              "1 GiB + OMP_WAIT_POLICY=PASSIVE; the reference: the same through MALLOC_*_THRESHOLD_ and "
+              "OMP_WAIT_POLICY.\n\n",
               std::to_string(rounds).c_str());
   std::printf("| batch | ours s/step | ours samples/s | reference s/step | reference samples/s | ours / reference |\n");
   std::printf("|---|---|---|---|---|---|\n");

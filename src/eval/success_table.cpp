@@ -168,10 +168,10 @@ std::string format_markdown(const std::vector<SuccessTable>& tables) {
         char b[64];
         if (cell.n == 0)
           std::snprintf(b, sizeof b, " – |");
-        else if (cell.n == 1)  // one run has no spread: "± 0.0" would claim one
-          std::snprintf(b, sizeof b, " %.1f (n 1) |", cell.mean);
-        else
+        else if (cell.has_spread())
           std::snprintf(b, sizeof b, " %.1f ± %.1f (n %d) |", cell.mean, cell.spread, cell.n);
+        else  // "± 0.0" would claim a spread
+          std::snprintf(b, sizeof b, " %.1f (n 1) |", cell.mean);
         s += b;
       }
       s += "\n";

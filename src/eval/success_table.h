@@ -24,6 +24,8 @@ namespace ig::eval {
 struct TableCell {
   double mean = 0, spread = 0;  // success %, 0..100
   int n = 0;                    // runs averaged
+  // A sample standard deviation needs two runs; one run's cell shows none.
+  bool has_spread() const { return n > 1; }
 };
 
 struct SuccessTable {

@@ -161,7 +161,7 @@ std::string success_tables_html(const std::vector<eval::SuccessTable>& tables) {
           continue;
         }
         h += "<td><span" + check({"p", number, row, col, "mean"}) + ">" + fixed(cell.mean, 1) + "</span>";
-        if (cell.n > 1)  // one run has no spread, as in `policy table`
+        if (cell.has_spread())
           h += " ± <span" + check({"p", number, row, col, "spread"}) + ">" + fixed(cell.spread, 1) + "</span>";
         h += " <span class=\"n\">(n <span" + check({"p", number, row, col, "n"}) + ">" + std::to_string(cell.n) +
              "</span>)</span></td>";

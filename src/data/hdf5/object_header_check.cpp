@@ -264,7 +264,8 @@ void check_object_header(FileBytes& bytes, const FormatSizes& sizes, uint64_t he
         const std::string past = " runs past its " + std::to_string(m.size) + " bytes";
         if (at_size + width > m.size) fail(path, field, where + "'s size" + past);
         compact = decode(m.data + at_size, width);
-        if (compact > m.size - at_size - width) fail(path, field, where + " of " + std::to_string(compact) + " bytes" + past);
+        if (compact > m.size - at_size - width)
+          fail(path, field, where + " of " + std::to_string(compact) + " bytes" + past);
         layout = m.at;
       }
     }
