@@ -77,6 +77,7 @@ void run(const EvalArgs& a) {
   r.model.arch = p.net->config().arch;
   r.model.keys_method = run_meta.value("keys_method", "");
   r.model.keys_file = run_meta.value("keys", "");
+  r.model.num_keys = p.net->config().num_keys;
   r.model.schedule = run_meta.value("schedule", "");
   r.model.train_seed = run_meta.value("seed", int64_t{0});
   r.model.step = p.meta.at("step").get<int64_t>();

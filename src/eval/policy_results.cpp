@@ -40,6 +40,7 @@ nlohmann::json to_json(const PolicyResults& r) {
             {"arch", r.model.arch},
             {"keys_method", r.model.keys_method},
             {"keys_file", r.model.keys_file},
+            {"num_keys", r.model.num_keys},
             {"train_seed", r.model.train_seed},
             {"step", r.model.step},
             {"schedule", r.model.schedule}}},
@@ -69,6 +70,7 @@ PolicyResults results_from_json(const nlohmann::json& j, const std::string& wher
     r.model.arch = require(m, "arch", where).get<std::string>();
     r.model.keys_method = m.value("keys_method", "");
     r.model.keys_file = m.value("keys_file", "");
+    r.model.num_keys = m.value("num_keys", int64_t{0});
     r.model.schedule = m.value("schedule", "");
     r.model.train_seed = m.value("train_seed", int64_t{0});
     r.model.step = require(m, "step", where).get<int64_t>();

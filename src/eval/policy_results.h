@@ -16,6 +16,7 @@ constexpr int kResultsVersion = 1;
 struct ModelInfo {
   std::string dir, arch, keys_method, keys_file, schedule;
   int64_t train_seed = 0, step = 0;
+  int64_t num_keys = 0;  // key-state tokens (cotpc); 0 for dt and bc, and in results written before the field
 };
 
 struct PolicyResults {

@@ -7,12 +7,44 @@
 #include <map>
 #include <set>
 
+#include "concepts/concept_spec.h"
+#include "core/error.h"
+
 namespace ig::eval {
 
-std::string method_label(const ModelInfo& m) {
-  if (m.arch == "bc") return "BC";
-  if (m.arch == "dt") return "DT";
-  return "CoTPC (" + (m.keys_method.empty() ? std::string("?") : m.keys_method) + ")";
+namespace {
+
+// K of the task's bundled concept spec (0 when there is none): the key count
+// every key source gives unless it was made from another spec.
+int64_t bundled_num_keys(const std::string& task) {
+  static std::map<std::string, int64_t> cache;
+  const auto it = cache.find(task);
+  if (it != cache.end()) return it->second;
+  int64_t k = 0;
+  try {
+    k = read_concept_spec(bundled_concept_path(task)).K();
+  } catch (const Error&) {
+  }
+  return cache[task] = k;
+}
+
+}  // namespace
+
+std::string keys_label(const PolicyResults& r) {
+  const auto& m = r.model;
+  std::string label = m.keys_method.empty() ? std::string("?") : m.keys_method;
+  // Keys from another concept spec (e.g. the reference's K 2 for TurnFaucet
+  // beside our K 5) are another source: they must not pool with the bundled
+  // spec's rows. all-states has one "key" per observation.
+  const int64_t bundled = m.num_keys > 0 && m.keys_method != "all-states" ? bundled_num_keys(r.task) : 0;
+  if (bundled > 0 && m.num_keys != bundled) label += ", K " + std::to_string(m.num_keys);
+  return label;
+}
+
+std::string method_label(const PolicyResults& r) {
+  if (r.model.arch == "bc") return "BC";
+  if (r.model.arch == "dt") return "DT";
+  return "CoTPC (" + keys_label(r) + ")";
 }
 
 namespace {
@@ -111,15 +143,16 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
                                       {"Peg insert", "PegInsertionSide", "unseen", "success"}};
   const std::vector<std::string> method_order = {"BC", "DT", "CoTPC (manual-rules)", "CoTPC (infoground)",
                                                  "CoTPC (oracle)"};
-  auto by_method = [](const PolicyResults& r) { return method_label(r.model); };
-  auto by_keys = [](const PolicyResults& r) { return r.model.arch == "cotpc" ? r.model.keys_method : std::string(); };
+  auto by_method = [](const PolicyResults& r) { return method_label(r); };
+  auto by_keys = [](const PolicyResults& r) { return r.model.arch == "cotpc" ? keys_label(r) : std::string(); };
   const std::vector<std::string> key_order = {"all-states", "last-state", "manual-rules", "awe", "uvd",
                                               "clip-threshold", "vlm-only", "ksl-vlm-only", "infoground", "oracle"};
   auto vlm_only = [](const PolicyResults& r) {
     if (r.model.arch != "cotpc") return std::string();
-    if (r.model.keys_method == "vlm-only") return std::string("VLM argmax");
-    if (r.model.keys_method == "ksl-vlm-only") return std::string("VLM + KSL-Net, no boost");
-    if (r.model.keys_method == "infoground") return std::string("VLM + KSL-Net + MIB (InfoGround)");
+    const std::string keys = keys_label(r);  // the bundled spec's keys only
+    if (keys == "vlm-only") return std::string("VLM argmax");
+    if (keys == "ksl-vlm-only") return std::string("VLM + KSL-Net, no boost");
+    if (keys == "infoground") return std::string("VLM + KSL-Net + MIB (InfoGround)");
     return std::string();
   };
   std::vector<Column> both;

@@ -8,7 +8,8 @@
 //            awe, uvd, infoground, oracle, ...), seen
 //   Table 4  CoTPC on VLM grounding without and with the information boost
 //            (vlm-only, ksl-vlm-only, infoground), seen and unseen
-// A method is "BC", "DT" or "CoTPC (<keys method>)". A run is one
+// A method is "BC", "DT" or "CoTPC (<keys method>)", the keys method with
+// ", K n" when the keys were made from a spec other than the bundled one. A run is one
 // (model directory, split); by default its newest evaluated checkpoint
 // counts, with all_checkpoints every evaluated checkpoint of it does.
 // Spread is the sample standard deviation over runs (0 for one run); n is
@@ -36,7 +37,10 @@ struct SuccessTable {
 
 std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& results, bool all_checkpoints = false);
 
-std::string method_label(const ModelInfo& m);
+// A run's key source: its keys method, plus ", K n" when its key count is not
+// the task's bundled concept spec's (keys made from another spec).
+std::string keys_label(const PolicyResults& r);
+std::string method_label(const PolicyResults& r);  // "BC", "DT", "CoTPC (<keys_label>)"
 // The columns of `t` that hold at least one result, in order (what the
 // markdown and HTML tables show).
 std::vector<size_t> reached_columns(const SuccessTable& t);

@@ -165,7 +165,7 @@ json paraphrase_spread_chart(const GroundingResults& g, const ConceptSpec& spec,
 std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResults>& results) {
   std::vector<CurvePoint> points;
   for (const auto& r : results) {
-    const std::string panel = r.task + " / " + r.split, method = eval::method_label(r.model);
+    const std::string panel = r.task + " / " + r.split, method = eval::method_label(r);
     auto it = std::find_if(points.begin(), points.end(), [&](const CurvePoint& p) {
       return p.panel == panel && p.method == method && p.step == r.model.step;
     });
@@ -187,7 +187,7 @@ json learning_curves_chart(const std::vector<eval::PolicyResults>& results) {
                       {"success", p.success}, {"n", p.n}});
   }
   for (const auto& r : results)
-    values.push_back({{"kind", "run"}, {"panel", r.task + " / " + r.split}, {"method", eval::method_label(r.model)},
+    values.push_back({{"kind", "run"}, {"panel", r.task + " / " + r.split}, {"method", eval::method_label(r)},
                       {"seed", r.model.train_seed}, {"step", r.model.step}, {"success", 100.0 * r.success_rate()}});
   const json x = {{"field", "step"}, {"type", "quantitative"}, {"title", "training step"}};
   const json y = {{"field", "success"}, {"type", "quantitative"}, {"title", "success %"},

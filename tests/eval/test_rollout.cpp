@@ -177,6 +177,7 @@ eval::PolicyResults results(const std::string& dir, const std::string& arch, con
 TEST(Results, RoundTripThroughTheFile) {
   const std::string dir = scratch("results_file");
   auto r = results("m", "cotpc", "infoground", "PickCube", "seen", 500, 3, 4);
+  r.model.num_keys = 2;
   r.episodes[1].first_success_step = 57;
   r.episodes[1].config.reset_kwargs = {{"model_id", "x"}};
   eval::write_results(dir + "/r.json", r);
@@ -184,6 +185,7 @@ TEST(Results, RoundTripThroughTheFile) {
   EXPECT_EQ(back.task, "PickCube");
   EXPECT_EQ(back.model.keys_method, "infoground");
   EXPECT_EQ(back.model.step, 500);
+  EXPECT_EQ(back.model.num_keys, 2);
   EXPECT_DOUBLE_EQ(back.success_rate(), 0.75);
   EXPECT_DOUBLE_EQ(back.subtask_rates().at("grasp"), 1.0);
   expect_same_outcomes(back.episodes, r.episodes);
@@ -224,4 +226,26 @@ TEST(SuccessTable, MeanAndSpreadOverRunsAtTheirNewestCheckpoint) {
   EXPECT_NE(md.find("| DT | 25.0 (n 1) |"), std::string::npos) << md;  // one run: no spread
   const auto j = eval::tables_to_json(t);
   EXPECT_DOUBLE_EQ(j[0]["rows"][1]["cells"]["PickCube"]["mean"].get<double>(), 75.0);
+}
+
+TEST(SuccessTable, KeysFromAnotherConceptSpecAreARowOfTheirOwn) {
+  // TurnFaucet's bundled spec has K 5; the reference's key states are K 2.
+  auto run = [](const std::string& dir, const std::string& keys, int64_t k, int successes) {
+    auto r = results(dir, "cotpc", keys, "TurnFaucet", "seen", 200, successes, 4);
+    r.model.num_keys = k;
+    return r;
+  };
+  const std::vector<eval::PolicyResults> rs = {run("o5", "oracle", 5, 4), run("o2", "oracle", 2, 1),
+                                               run("ig", "infoground", 5, 2), run("ig2", "infoground", 2, 3),
+                                               run("old", "oracle", 0, 0)};  // written before num_keys: bundled
+  EXPECT_EQ(eval::keys_label(rs[0]), "oracle");
+  EXPECT_EQ(eval::keys_label(rs[1]), "oracle, K 2");
+  const auto t = eval::success_tables(rs);
+  EXPECT_EQ(t[0].rows, (std::vector<std::string>{"CoTPC (infoground)", "CoTPC (oracle)", "CoTPC (infoground, K 2)",
+                                                 "CoTPC (oracle, K 2)"}));
+  EXPECT_DOUBLE_EQ(t[0].cells[1][2].mean, 50.0);  // o5 and old pooled: (100 + 0) / 2
+  EXPECT_DOUBLE_EQ(t[0].cells[3][2].mean, 25.0);
+  EXPECT_EQ(t[2].rows, (std::vector<std::string>{"infoground", "oracle", "infoground, K 2", "oracle, K 2"}));
+  // Table 4 compares the bundled spec's VLM groundings only.
+  EXPECT_EQ(t[3].rows, (std::vector<std::string>{"VLM + KSL-Net + MIB (InfoGround)"}));
 }
