@@ -12,7 +12,10 @@
 #        2-3x a transformer's cost), ARCHS ("bc dt"), PRESET (medium),
 #        EPISODES (per split; default the split's size in the paper's protocol),
 #        CURVE (models, e.g. "dt cotpc_infoground": every checkpoint of these is
-#        also evaluated on the seen split, for the learning curve)
+#        also evaluated on the seen split, for the learning curve),
+#        JOBS (1: models trained at once, each with nproc/JOBS threads and its
+#        output in OUT/TASK/policy/NAME.log; on 2 cores two 1-thread trainings
+#        made 1.36-1.55x the samples/s of one 2-thread training, docs/policy.md)
 set -euo pipefail
 ig=${1:?program}
 out=${2:?output directory}
@@ -24,8 +27,14 @@ preset=${PRESET:-medium}
 sources=${SOURCES:-last-state manual-rules vlm-only ksl-vlm-only infoground oracle}
 archs=${ARCHS:-bc dt}
 curve=${CURVE:-}
+jobs_max=${JOBS:-1}
 episodes=()
 [ -n "${EPISODES:-}" ] && episodes=(--episodes "$EPISODES")
+thread_args=()
+if [ "$jobs_max" -gt 1 ]; then
+  threads=$(($(nproc) / jobs_max))
+  thread_args=(--threads $((threads > 0 ? threads : 1)))
+fi
 cd "$(dirname "$0")/.."
 results=()
 
@@ -35,7 +44,6 @@ evaluate() {
   for split in $splits; do
     local r="$dir/results_$split.json"
     [ -f "$r" ] || "$ig" policy eval --model "$dir" --split "$split" --envs 25 "${episodes[@]}" --out "$r"
-    results+=("$r")
   done
   for c in $curve; do
     [ "${name%_s*}" = "$c" ] || continue
@@ -48,6 +56,51 @@ evaluate() {
         "${episodes[@]}" --out "$r"
     done
   done
+}
+
+# train MODEL_DIR (the arguments after NAME go to `policy train`), then evaluate it
+train_and_evaluate() {
+  local dir=$1 name=$2
+  shift 2
+  "$ig" policy train "$@" "${thread_args[@]}" --out "$dir"
+  evaluate "$dir" "$name"
+}
+
+# with JOBS > 1: run train_and_evaluate in the background, at most JOBS at once;
+# the first failure waits for the others and stops the script. (Polled, not
+# `wait -n`: bash 5.2's wait -n misses a job that ended before the call.)
+declare -A job_names=()
+wait_for_one() {
+  local pid status
+  while :; do
+    for pid in "${!job_names[@]}"; do
+      kill -0 "$pid" 2>/dev/null && continue
+      status=0
+      wait "$pid" || status=$?
+      if [ "$status" -ne 0 ]; then
+        echo "policy_tables: ${job_names[$pid]} failed (exit $status); its log: ${job_names[$pid]}.log" >&2
+        wait || true
+        exit 1
+      fi
+      echo "policy_tables: finished ${job_names[$pid]}"
+      unset "job_names[$pid]"
+      return
+    done
+    sleep 5
+  done
+}
+launch() {
+  local dir=$1
+  for split in $splits; do results+=("$dir/results_$split.json"); done
+  if [ "$jobs_max" -le 1 ]; then
+    train_and_evaluate "$@"
+    return
+  fi
+  while [ "${#job_names[@]}" -ge "$jobs_max" ]; do wait_for_one; done
+  mkdir -p "$(dirname "$dir")"
+  train_and_evaluate "$@" > "$dir.log" 2>&1 &
+  job_names[$!]=$dir
+  echo "policy_tables: started $dir (log: $dir.log)"
 }
 
 for task in $tasks; do
@@ -69,18 +122,18 @@ for task in $tasks; do
   [ "$task" = TurnFaucet ] && splits="seen unseen zero-shot"
   for seed in $seeds; do
     for arch in $archs; do
-      m="$d/policy/${arch}_s$seed"
-      "$ig" policy train --demos "$demos" --arch "$arch" --schedule "$schedule" --seed "$seed" --out "$m"
-      evaluate "$m" "${arch}_s$seed"
+      launch "$d/policy/${arch}_s$seed" "${arch}_s$seed" \
+        --demos "$demos" --arch "$arch" --schedule "$schedule" --seed "$seed"
     done
     for src in $sources; do
-      m="$d/policy/cotpc_${src}_s$seed"
       keys="$d/keys_$src.json"
       [ "$src" = all-states ] && keys=all-states
-      "$ig" policy train --demos "$demos" --keys "$keys" --arch cotpc --schedule "$schedule" \
-        --seed "$seed" --out "$m"
-      evaluate "$m" "cotpc_${src}_s$seed"
+      launch "$d/policy/cotpc_${src}_s$seed" "cotpc_${src}_s$seed" \
+        --demos "$demos" --keys "$keys" --arch cotpc --schedule "$schedule" --seed "$seed"
     done
   done
 done
+while [ "${#job_names[@]}" -gt 0 ]; do wait_for_one; done
+# only keys and scores asked for (ARCHS=" " SOURCES=" "): no table to print
+[ "${#results[@]}" -gt 0 ] || exit 0
 "$ig" policy table --results "${results[@]}" | tee "$out/tables.md"
