@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "concepts/concept_spec.h"
 #include "core/error.h"
@@ -79,5 +82,31 @@ TEST(ConceptSpec, OutsideEventRoundTripsAndOldSpecsStillRead) {
   for (const char* task : {"PickCube", "StackCube", "PegInsertionSide"}) {
     const ig::ConceptSpec b = ig::read_concept_spec(ig::bundled_concept_path(task));
     for (const auto& c : b.concepts) EXPECT_TRUE(c.outside_event_set) << task << ": " << c.description;
+  }
+}
+
+TEST(ConceptSpec, ReferenceSpecsAreCotpcsOwnKeyStates) {
+  // concepts/reference/ (scripts/make_reference_concepts.py): one concept per
+  // rule of CoTPC's hand-written key states, in the rules' order, texts from
+  // the bundled spec, so `ground --method manual-rules` on them gives the
+  // reference's keys with no slot repeated.
+  const std::map<std::string, std::vector<std::string>> rules = {
+      {"PickCube", {"first:is_grasped", "final"}},
+      {"StackCube", {"first:is_cubeA_grasped", "first:is_cubeA_on_cubeB", "final"}},
+      {"PegInsertionSide", {"first:is_grasped", "first:pre_inserted", "final"}},
+      {"TurnFaucet", {"first:is_contacted", "final"}}};
+  for (const auto& [task, events] : rules) {
+    const ig::ConceptSpec r = ig::read_concept_spec(std::string(IG_SOURCE_DIR) + "/concepts/reference/" + task + ".json");
+    const ig::ConceptSpec b = ig::read_concept_spec(ig::bundled_concept_path(task));
+    EXPECT_EQ(r.task, task);
+    ASSERT_EQ(r.K(), static_cast<int>(events.size())) << task;
+    for (int k = 0; k < r.K(); ++k) {
+      EXPECT_EQ(r.concepts[k].event, events[k]) << task << " concept " << k;
+      EXPECT_EQ(r.concepts[k].outside_event, events[k]) << task << " concept " << k;  // flags and the end: no phase
+      EXPECT_EQ(r.concepts[k].paraphrases.size(), b.concepts[0].paraphrases.size()) << task;
+    }
+    // the moments the bundled spec describes keep its texts (StackCube's final state has its own)
+    EXPECT_EQ(r.concepts[0].description, b.concepts[2].description) << task;
+    EXPECT_EQ(r.concepts[r.K() - 1].description == b.concepts[4].description, task != "StackCube") << task;
   }
 }
