@@ -58,7 +58,9 @@ TEST(KslTrainer, RecoversPlantedKeysBetterThanVlmArgmax) {
     const auto full = train_ksl(data, o);
     maes.push_back(planted::mae(full.index, prob.truth));
     for (const auto& row : full.probability)
-      for (double p : row) EXPECT_TRUE(p > 0 && p <= 1.0 + 1e-9);
+      // float32 softmax: a peaked row rounds to 1 + 2^-23 (1.0000001192,
+      // seen on a fresh machine's kernels), so the bound is float's, not double's
+      for (double p : row) EXPECT_TRUE(p > 0 && p <= 1.0 + 1e-6) << p;
   }
   std::sort(maes.begin(), maes.end());
   const double median = maes[2];
