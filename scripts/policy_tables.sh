@@ -40,7 +40,7 @@ results=()
 
 # evaluate MODEL_DIR on every split; with a CURVE match also every checkpoint
 evaluate() {
-  local dir=$1 name=$2
+  local dir=$1 name=${1##*/}
   for split in $splits; do
     local r="$dir/results_$split.json"
     [ -f "$r" ] || "$ig" policy eval --model "$dir" --split "$split" --envs 25 "${episodes[@]}" --out "$r"
@@ -58,12 +58,12 @@ evaluate() {
   done
 }
 
-# train MODEL_DIR (the arguments after NAME go to `policy train`), then evaluate it
+# train MODEL_DIR (the arguments after it go to `policy train`), then evaluate it
 train_and_evaluate() {
-  local dir=$1 name=$2
-  shift 2
+  local dir=$1
+  shift
   "$ig" policy train "$@" "${thread_args[@]}" --out "$dir"
-  evaluate "$dir" "$name"
+  evaluate "$dir"
 }
 
 # with JOBS > 1: run train_and_evaluate in the background, at most JOBS at once;
@@ -122,13 +122,13 @@ for task in $tasks; do
   [ "$task" = TurnFaucet ] && splits="seen unseen zero-shot"
   for seed in $seeds; do
     for arch in $archs; do
-      launch "$d/policy/${arch}_s$seed" "${arch}_s$seed" \
+      launch "$d/policy/${arch}_s$seed" \
         --demos "$demos" --arch "$arch" --schedule "$schedule" --seed "$seed"
     done
     for src in $sources; do
       keys="$d/keys_$src.json"
       [ "$src" = all-states ] && keys=all-states
-      launch "$d/policy/cotpc_${src}_s$seed" "cotpc_${src}_s$seed" \
+      launch "$d/policy/cotpc_${src}_s$seed" \
         --demos "$demos" --keys "$keys" --arch cotpc --schedule "$schedule" --seed "$seed"
     done
   done
