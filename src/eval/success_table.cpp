@@ -223,7 +223,11 @@ nlohmann::json tables_to_json(const std::vector<SuccessTable>& tables) {
       nlohmann::json cells = nlohmann::json::object();
       for (size_t c = 0; c < t.columns.size(); ++c) {
         const auto& cell = t.cells[r][c];
-        if (cell.n > 0) cells[t.columns[c]] = {{"mean", cell.mean}, {"spread", cell.spread}, {"n", cell.n}};
+        // one run has no spread: null, not a 0 that would claim one
+        if (cell.n > 0)
+          cells[t.columns[c]] = {{"mean", cell.mean},
+                                 {"spread", cell.has_spread() ? nlohmann::json(cell.spread) : nlohmann::json(nullptr)},
+                                 {"n", cell.n}};
       }
       rows.push_back({{"method", t.rows[r]}, {"cells", cells}});
     }

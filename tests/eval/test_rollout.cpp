@@ -226,6 +226,9 @@ TEST(SuccessTable, MeanAndSpreadOverRunsAtTheirNewestCheckpoint) {
   EXPECT_NE(md.find("| DT | 25.0 (n 1) |"), std::string::npos) << md;  // one run: no spread
   const auto j = eval::tables_to_json(t);
   EXPECT_DOUBLE_EQ(j[0]["rows"][1]["cells"]["PickCube"]["mean"].get<double>(), 75.0);
+  EXPECT_NEAR(j[0]["rows"][1]["cells"]["PickCube"]["spread"].get<double>(), std::sqrt(2 * 25.0 * 25.0), 1e-9);
+  EXPECT_TRUE(j[0]["rows"][0]["cells"]["PickCube"]["spread"].is_null());  // one run: no spread
+  EXPECT_EQ(j[0]["rows"][0]["cells"]["PickCube"]["n"].get<int>(), 1);
 }
 
 TEST(SuccessTable, KeysFromAnotherConceptSpecAreARowOfTheirOwn) {
