@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/error.h"
 #include "core/progress.h"
@@ -59,8 +60,8 @@ TEST(KslTrainer, RecoversPlantedKeysBetterThanVlmArgmax) {
     maes.push_back(planted::mae(full.index, prob.truth));
     for (const auto& row : full.probability)
       // float32 softmax: a peaked row rounds to 1 + 2^-23 (1.0000001192,
-      // seen on a fresh machine's kernels), so the bound is float's, not double's
-      for (double p : row) EXPECT_TRUE(p > 0 && p <= 1.0 + 1e-6) << p;
+      // seen on a fresh machine's kernels), so the bound is a few float ulps
+      for (double p : row) EXPECT_TRUE(p > 0 && p <= 1.0 + 4.0 * std::numeric_limits<float>::epsilon()) << p;
   }
   std::sort(maes.begin(), maes.end());
   const double median = maes[2];
