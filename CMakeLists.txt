@@ -85,11 +85,11 @@ ig_stage(concepts DEPS ig_core PkgConfig::HTTPLIB)
 target_include_directories(ig_concepts SYSTEM PUBLIC ${HTTPLIB_INCLUDE})
 ig_stage(vlm    DEPS ig_data ig_concepts)
 # LibTorch helpers every network stage shares (training archives).
-ig_stage(nn     TORCH DEPS ig_core)
+ig_stage(nn     TORCH DEPS ig_core ${CMAKE_DL_LIBS})  # dl: OpenBLAS found at run time (nn/compute_threads.h)
 ig_stage(clip   TORCH DEPS ig_nn ig_vlm ig_sim ig_captions PNG::PNG ZLIB::ZLIB ${PCRE2_LIB})
 ig_stage(ground TORCH DEPS ig_nn ig_vlm)
 find_package(OpenMP REQUIRED)  # policy: each data-parallel worker sets its own OpenMP thread count
-ig_stage(policy TORCH DEPS ig_ground ig_sim ZLIB::ZLIB OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+ig_stage(policy TORCH DEPS ig_ground ig_sim ZLIB::ZLIB OpenMP::OpenMP_CXX)
 ig_stage(eval   TORCH DEPS ig_policy ig_sim)
 ig_stage(report TORCH DEPS ig_eval)  # HTML report: grounding results, key frames (replay), policy results (eval/: torch through its rollout header)
 

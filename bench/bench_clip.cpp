@@ -10,6 +10,7 @@
 
 #include "clip/model/clip_model.h"
 #include "core/runtime.h"
+#include "nn/compute_threads.h"
 
 namespace {
 
@@ -67,7 +68,7 @@ double best_time(int reps, F f) {
 
 int main() {
   ig::tune_malloc();
-  at::set_num_threads(ig::num_threads());
+  ig::nn::set_compute_threads(ig::num_threads());
   torch::manual_seed(0);
   torch::InferenceMode guard;
 

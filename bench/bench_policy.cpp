@@ -25,6 +25,7 @@
 #include "policy/model/policy_network.h"
 #include "policy/training/policy_trainer.h"
 #include "sim/world/splits.h"
+#include "nn/compute_threads.h"
 
 namespace {
 
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
   ig::Progress::set_quiet(true);
   const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 2;
   const int threads = argc > 2 ? std::max(1, std::atoi(argv[2])) : 2;
-  torch::set_num_threads(threads);
+  ig::nn::set_compute_threads(threads);
   const char* src = std::getenv("COTPC_SRC");
 
   std::printf("### Training speed: cotpc, PickCube shapes (S 51, A 8, K 2, context 60), %d threads\n\n", threads);

@@ -14,8 +14,7 @@
 #        CURVE (models, e.g. "dt cotpc_infoground": every checkpoint of these is
 #        also evaluated on the seen split, for the learning curve),
 #        JOBS (1: models trained at once, each with nproc/JOBS threads and its
-#        output in OUT/TASK/policy/NAME.log and OpenBLAS at 1 thread unless
-#        OPENBLAS_NUM_THREADS says otherwise; on 2 cores two such trainings made
+#        output in OUT/TASK/policy/NAME.log; on 2 cores two such trainings made
 #        1.45x the samples/s of one at the default --threads 2, docs/policy.md)
 set -euo pipefail
 ig=${1:?program}
@@ -34,11 +33,7 @@ episodes=()
 thread_args=()
 if [ "$jobs_max" -gt 1 ]; then
   threads=$(($(nproc) / jobs_max))
-  thread_args=(--threads $((threads > 0 ? threads : 1)))
-  # --threads sets LibTorch's threads, not OpenBLAS's own pool (nproc threads
-  # by default): two `--threads 1` trainings kept 4 busy threads on 2 cores.
-  # Capped, two made 156 samples/s against 128 (bench/results/policy-threads.md).
-  export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
+  thread_args=(--threads $((threads > 0 ? threads : 1)))  # LibTorch's and OpenBLAS's (nn/compute_threads.h)
 fi
 cd "$(dirname "$0")/.."
 results=()

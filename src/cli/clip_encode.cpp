@@ -17,6 +17,7 @@
 #include "clip/image/png_image.h"
 #include "core/error.h"
 #include "core/runtime.h"
+#include "nn/compute_threads.h"
 
 namespace {
 
@@ -33,7 +34,7 @@ std::vector<double> row(const torch::Tensor& t) {
 
 void run(const EncodeArgs& a) {
   if (a.texts.empty() && a.images.empty()) ig::fail("clip encode", "give at least one --text or --image");
-  at::set_num_threads(ig::num_threads());
+  ig::nn::set_compute_threads(ig::num_threads());
   torch::InferenceMode guard;
   auto clip = ig::clip::load_clip(a.weights, a.vocab);
   const auto& cfg = clip.model->cfg;

@@ -13,6 +13,7 @@
 #include "core/runtime.h"
 #include "sim/world/env.h"
 #include "sim/recording/replay.h"
+#include "nn/compute_threads.h"
 
 namespace ig::clip {
 
@@ -106,7 +107,7 @@ torch::Tensor ClipScorer::embed_texts(const std::vector<std::string>& texts) {
 
 Scores ClipScorer::compute(const DemoReader& demos, const ConceptSpec& spec) {
   torch::InferenceMode guard;
-  at::set_num_threads(num_threads());
+  ig::nn::set_compute_threads(num_threads());
   const int64_t N = demos.size(), K = spec.K(), M = spec.M();
   const int64_t R = clip_.model->cfg.image_resolution;
   stats_ = {};

@@ -11,6 +11,7 @@
 #include "eval/subtasks.h"
 #include "policy/training/data_parallel.h"
 #include "sim/world/env.h"
+#include "nn/compute_threads.h"
 
 namespace ig::eval {
 
@@ -57,7 +58,7 @@ std::vector<EpisodeOutcome> run_rollouts(policy::PolicyNetwork& net, const std::
   const size_t context = static_cast<size_t>(cfg.is_transformer() ? cfg.context : 1);
   const auto t_start = Clock::now();
   RolloutTiming tm;
-  at::set_num_threads(std::max(1, opt.threads));
+  ig::nn::set_compute_threads(opt.threads);
   net.module().eval();
 
   const int E = static_cast<int>(std::min<size_t>(static_cast<size_t>(opt.envs), std::max<size_t>(1, configs.size())));

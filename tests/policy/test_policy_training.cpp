@@ -11,6 +11,7 @@
 #include "core/files/json_file.h"
 #include "core/progress.h"
 #include "data/demo_file.h"
+#include "nn/compute_threads.h"
 #include "policy/checkpoint.h"
 #include "policy/training/data_parallel.h"
 #include "policy/training/policy_trainer.h"
@@ -315,6 +316,24 @@ TEST_F(PolicyTraining, AReaderUsesTheNewestCheckpointWhateverLatestJsonSays) {
   } catch (const ig::Error& e) {
     EXPECT_NE(std::string(e.what()).find("checkpoint_000016.json"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("step"), std::string::npos) << e.what();
+  }
+}
+
+// --threads bounds OpenBLAS's own pool too (it ran on every core before), and
+// the checkpoint says what it ran at.
+TEST_F(PolicyTraining, ThreadsBoundOpenBlasAndAreRecorded) {
+  Scratch s("threads");
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  for (const int threads : {1, 2}) {
+    auto o = options("dt", s / ("t" + std::to_string(threads)));
+    o.threads = threads;
+    o.config.steps = 4;
+    train_policy(d, o);
+    const auto meta = read_checkpoint_meta(o.out_dir);
+    EXPECT_EQ(meta.at("threads"), threads);
+    EXPECT_EQ(meta.at("blas_threads"), ig::nn::blas_threads());
+    if (ig::nn::blas_threads() == 0) GTEST_SKIP() << "the BLAS LibTorch loaded is not OpenBLAS";
+    EXPECT_EQ(ig::nn::blas_threads(), threads);
   }
 }
 

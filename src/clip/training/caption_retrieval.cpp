@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/runtime.h"
+#include "nn/compute_threads.h"
 
 namespace ig::clip {
 
@@ -81,7 +82,7 @@ std::vector<RetrievalScores> evaluate_retrieval(const RetrievalOptions& opt) {
   if (opt.every < 1) fail("--every", "must be at least 1");
   if (opt.demos.empty()) fail("--demos", "at least one demo file is needed");
   torch::InferenceMode guard;
-  at::set_num_threads(num_threads());
+  ig::nn::set_compute_threads(num_threads());
   ClipScorerOptions so;
   so.weights = opt.weights;
   so.vocab = opt.vocab;

@@ -22,6 +22,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/seeded_random.h"
+#include "nn/compute_threads.h"
 
 namespace fs = std::filesystem;
 
@@ -92,7 +93,7 @@ ClipTrainResult train_clip(const ClipTrainOptions& opt) {
   const BpeTokenizer tokenizer = BpeTokenizer::from_openai_vocab(find_openai_vocab(opt.out, opt.vocab));
   if (tokenizer.vocab_size() != c.vocab_size)
     fail("--vocab", "has " + std::to_string(tokenizer.vocab_size()) + " ids, the model " + std::to_string(c.vocab_size));
-  torch::set_num_threads(std::max(1, opt.threads));
+  ig::nn::set_compute_threads(opt.threads);
 
   // A checkpoint of another run is refused before the frames are loaded or
   // rendered (minutes), so the refusal is the only line printed.

@@ -23,6 +23,7 @@
 #include "ground/losses/loss_fit_fc.h"
 #include "ground/losses/loss_infoboost.h"
 #include "ground/losses/loss_order.h"
+#include "nn/compute_threads.h"
 
 namespace ig::ground {
 
@@ -135,7 +136,7 @@ KslResult infer_ksl(KslNet& net, const TrajectoryFeatures& data) {
 KslResult train_ksl(const TrajectoryFeatures& data, const KslTrainOptions& o,
                     const std::function<void(int64_t, const EpochLog&)>& on_epoch, const KslResume* resume) {
   validate(o);
-  torch::set_num_threads(ig::num_threads());
+  ig::nn::set_compute_threads(ig::num_threads());
   torch::manual_seed(o.seed);
   std::mt19937_64 rng(o.seed);
 

@@ -1,10 +1,11 @@
 #include "policy/training/data_parallel.h"
 
-#include <dlfcn.h>
 #include <omp.h>
 
 #include <thread>
 #include <vector>
+
+#include "nn/compute_threads.h"
 
 namespace ig::policy {
 
@@ -20,31 +21,14 @@ WindowBatch slice(const WindowBatch& b, int64_t begin, int64_t end) {
           chunk_of(b.key_cutoff, begin, end)};
 }
 
-// OpenBLAS keeps its own thread pool, which ATen's thread setting does not
-// reach; concurrent callers would queue for it. Workers need it at one
-// thread. Found at run time: BLAS is whichever libblas.so.3 the system
-// provides, and only OpenBLAS has these.
-struct BlasThreads {
-  using Set = void (*)(int);
-  using Get = int (*)();
-  Set set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-  Get get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-  int before = get ? get() : 0;
-  explicit BlasThreads(int n) {
-    if (set) set(n);
-  }
-  ~BlasThreads() {
-    if (set && before > 0) set(before);
-  }
-};
-
 // Runs fn(w, begin, end) for W contiguous chunks of [0, B) on W threads,
 // each with single-threaded OpenMP and BLAS; rethrows a worker's error.
 template <typename F>
 void run_chunks(int64_t B, int W, const F& fn) {
   std::vector<std::exception_ptr> errors(static_cast<size_t>(W));
   {
-    BlasThreads one(1);
+    // OpenBLAS's pool is shared: W callers would queue for it.
+    ig::nn::ScopedBlasThreads one(1);
     std::vector<std::thread> threads;
     for (int w = 0; w < W; ++w) {
       threads.emplace_back([&, w] {

@@ -15,6 +15,7 @@
 #include "policy/model/policy_network.h"
 #include "policy/training/training_schedule.h"
 #include "policy/training/window_sampler.h"
+#include "nn/compute_threads.h"
 
 namespace ig::policy {
 
@@ -89,7 +90,7 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
   const PolicyConfig c = complete_config(opt.config, data);
   if (opt.checkpoint_every < 1) fail("--checkpoint-every", "must be >= 1");
   ensure_writable_dir(opt.out_dir);
-  torch::set_num_threads(std::max(1, opt.threads));
+  ig::nn::set_compute_threads(opt.threads);
   torch::manual_seed(opt.seed);
   PolicyNetwork net(c);
   auto optimizer_ptr = make_optimizer(net, c);
@@ -183,6 +184,7 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
                              {"config", to_json(c)},
                              {"run", identity},
                              {"threads", opt.threads},
+                             {"blas_threads", ig::nn::blas_threads()},  // 0: not OpenBLAS
                              {"sampler_rng", rng_state(sampler.rng())},
                              {"history", history},
                              {"recent_losses", {{"action", recent_action}, {"key", recent_key}}},
