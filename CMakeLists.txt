@@ -84,7 +84,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 ig_stage(concepts DEPS ig_core PkgConfig::HTTPLIB)
 target_include_directories(ig_concepts SYSTEM PUBLIC ${HTTPLIB_INCLUDE})
 ig_stage(vlm    DEPS ig_data ig_concepts)
-# LibTorch helpers every network stage shares (training archives).
+# LibTorch helpers every network stage shares (training archives, thread counts).
 ig_stage(nn     TORCH DEPS ig_core ${CMAKE_DL_LIBS})  # dl: OpenBLAS found at run time (nn/compute_threads.h)
 ig_stage(clip   TORCH DEPS ig_nn ig_vlm ig_sim ig_captions PNG::PNG ZLIB::ZLIB ${PCRE2_LIB})
 ig_stage(ground TORCH DEPS ig_nn ig_vlm)

@@ -2,6 +2,7 @@
 // window sampling, the learning-rate schedule, overfitting one batch,
 // checkpoints (resume equality, corruption) -- with real demo and keys files.
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <torch/torch.h>
 
 #include <filesystem>
@@ -402,4 +403,22 @@ TEST_F(PolicyTraining, ParallelGradientsEqualTheWholeBatchsAndAreDeterministic) 
       EXPECT_TRUE(torch::equal(two.second[i], again.second[i])) << arch << " parameter " << i;  // bit-identical
     }
   }
+}
+
+// Each data-parallel worker runs its ops at one OpenMP and one BLAS thread,
+// even after ATen's first parallel op in that thread (which sets the
+// thread's OpenMP count to the global one: every worker had a team of W).
+TEST(DataParallel, WorkersStayAtOneThreadAfterATensFirstParallelOp) {
+  ig::nn::set_compute_threads(2);
+  std::vector<int> omp(2, 0), blas(2, 0);
+  run_chunks(8, 2, [&](int w, int64_t, int64_t) {
+    at::get_num_threads();  // what ATen's parallel_for does first in a thread
+    omp[static_cast<size_t>(w)] = omp_get_max_threads();
+    blas[static_cast<size_t>(w)] = ig::nn::blas_threads();
+  });
+  EXPECT_EQ(omp, (std::vector<int>{1, 1}));
+  if (ig::nn::blas_threads() != 0) EXPECT_EQ(blas, (std::vector<int>{1, 1}));
+  EXPECT_EQ(ig::nn::blas_threads() == 0 ? 2 : ig::nn::blas_threads(), 2);  // restored after the workers
+  EXPECT_THROW(run_chunks(4, 2, [&](int w, int64_t, int64_t) { if (w == 1) throw std::runtime_error("worker"); }),
+               std::runtime_error);
 }

@@ -1,5 +1,6 @@
 #include "policy/training/data_parallel.h"
 
+#include <ATen/Parallel.h>
 #include <omp.h>
 
 #include <thread>
@@ -21,10 +22,11 @@ WindowBatch slice(const WindowBatch& b, int64_t begin, int64_t end) {
           chunk_of(b.key_cutoff, begin, end)};
 }
 
-// Runs fn(w, begin, end) for W contiguous chunks of [0, B) on W threads,
-// each with single-threaded OpenMP and BLAS; rethrows a worker's error.
-template <typename F>
-void run_chunks(int64_t B, int W, const F& fn) {
+int worker_count(int64_t B, int workers) { return static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(workers, B))); }
+
+}  // namespace
+
+void run_chunks(int64_t B, int W, const std::function<void(int w, int64_t begin, int64_t end)>& fn) {
   std::vector<std::exception_ptr> errors(static_cast<size_t>(W));
   {
     // OpenBLAS's pool is shared: W callers would queue for it.
@@ -33,7 +35,13 @@ void run_chunks(int64_t B, int W, const F& fn) {
     for (int w = 0; w < W; ++w) {
       threads.emplace_back([&, w] {
         try {
-          omp_set_num_threads(1);  // this thread's own OpenMP setting: its ops run inline
+          // This thread's own OpenMP setting, so its ops run inline. ATen sets
+          // a new thread's OpenMP count to its global one (W) at the thread's
+          // first parallel op (lazy_init_num_threads), which would undo a bare
+          // omp_set_num_threads(1) and give each worker a team of W: let it
+          // run first (get_num_threads does), then set 1.
+          at::get_num_threads();
+          omp_set_num_threads(1);
           fn(w, B * w / W, B * (w + 1) / W);
         } catch (...) {
           errors[static_cast<size_t>(w)] = std::current_exception();
@@ -45,10 +53,6 @@ void run_chunks(int64_t B, int W, const F& fn) {
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
 }
-
-int worker_count(int64_t B, int workers) { return static_cast<int>(std::max<int64_t>(1, std::min<int64_t>(workers, B))); }
-
-}  // namespace
 
 torch::Tensor parallel_act(PolicyNetwork& net, const torch::Tensor& states, const torch::Tensor& actions,
                            const torch::Tensor& timesteps, int workers) {

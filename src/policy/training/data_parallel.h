@@ -17,10 +17,16 @@
 // count (recorded with every checkpoint as `threads`).
 #include <torch/torch.h>
 
+#include <functional>
+
 #include "policy/model/policy_network.h"
 #include "policy/training/window_sampler.h"
 
 namespace ig::policy {
+
+// Runs fn(w, begin, end) for W contiguous chunks of [0, B) on W threads,
+// each with single-threaded OpenMP and BLAS; rethrows a worker's error.
+void run_chunks(int64_t B, int W, const std::function<void(int w, int64_t begin, int64_t end)>& fn);
 
 // Sets every parameter's .grad to d(total loss)/d(parameter) for batch `b`
 // and returns the whole batch's losses (detached).
