@@ -15,7 +15,7 @@
 #        also evaluated on the seen split, for the learning curve),
 #        JOBS (1: models trained at once, each with nproc/JOBS threads and its
 #        output in OUT/TASK/policy/NAME.log; on 2 cores two such trainings made
-#        1.45x the samples/s of one at the default --threads 2, docs/policy.md)
+#        1.15x the samples/s of one at the default --threads 2, docs/policy.md)
 set -euo pipefail
 ig=${1:?program}
 out=${2:?output directory}
