@@ -332,8 +332,11 @@ TEST_F(PolicyTraining, ThreadsBoundOpenBlasAndAreRecorded) {
     train_policy(d, o);
     const auto meta = read_checkpoint_meta(o.out_dir);
     EXPECT_EQ(meta.at("threads"), threads);
-    EXPECT_EQ(meta.at("blas_threads"), ig::nn::blas_threads());
-    if (ig::nn::blas_threads() == 0) GTEST_SKIP() << "the BLAS LibTorch loaded is not OpenBLAS";
+    if (ig::nn::blas_threads() == 0) {
+      EXPECT_EQ(meta.at("blas_threads"), 0);
+      GTEST_SKIP() << "the BLAS LibTorch loaded is not OpenBLAS";
+    }
+    EXPECT_EQ(meta.at("blas_threads"), threads);
     EXPECT_EQ(ig::nn::blas_threads(), threads);
   }
 }
@@ -417,8 +420,10 @@ TEST(DataParallel, WorkersStayAtOneThreadAfterATensFirstParallelOp) {
     blas[static_cast<size_t>(w)] = ig::nn::blas_threads();
   });
   EXPECT_EQ(omp, (std::vector<int>{1, 1}));
-  if (ig::nn::blas_threads() != 0) EXPECT_EQ(blas, (std::vector<int>{1, 1}));
-  EXPECT_EQ(ig::nn::blas_threads() == 0 ? 2 : ig::nn::blas_threads(), 2);  // restored after the workers
+  if (ig::nn::blas_threads() != 0) {
+    EXPECT_EQ(blas, (std::vector<int>{1, 1}));
+    EXPECT_EQ(ig::nn::blas_threads(), 2);  // restored after the workers
+  }
   EXPECT_THROW(run_chunks(4, 2, [&](int w, int64_t, int64_t) { if (w == 1) throw std::runtime_error("worker"); }),
                std::runtime_error);
 }
