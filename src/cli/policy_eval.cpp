@@ -78,6 +78,9 @@ void run(const EvalArgs& a) {
   r.model.keys_method = run_meta.value("keys_method", "");
   r.model.keys_file = run_meta.value("keys", "");
   r.model.num_keys = p.net->config().num_keys;
+  const auto& spec = p.meta.value("keys_concepts", nlohmann::json::object());
+  r.model.keys_concepts = spec.value("path", "");
+  r.model.concept_names = spec.value("names", std::vector<std::string>{});
   r.model.schedule = run_meta.value("schedule", "");
   r.model.train_seed = run_meta.value("seed", int64_t{0});
   r.model.step = p.meta.at("step").get<int64_t>();

@@ -41,6 +41,8 @@ nlohmann::json to_json(const PolicyResults& r) {
             {"keys_method", r.model.keys_method},
             {"keys_file", r.model.keys_file},
             {"num_keys", r.model.num_keys},
+            {"keys_concepts", r.model.keys_concepts},
+            {"concept_names", r.model.concept_names},
             {"train_seed", r.model.train_seed},
             {"step", r.model.step},
             {"schedule", r.model.schedule}}},
@@ -71,6 +73,8 @@ PolicyResults results_from_json(const nlohmann::json& j, const std::string& wher
     r.model.keys_method = m.value("keys_method", "");
     r.model.keys_file = m.value("keys_file", "");
     r.model.num_keys = m.value("num_keys", int64_t{0});
+    r.model.keys_concepts = m.value("keys_concepts", "");
+    r.model.concept_names = m.value("concept_names", std::vector<std::string>{});
     r.model.schedule = m.value("schedule", "");
     r.model.train_seed = m.value("train_seed", int64_t{0});
     r.model.step = require(m, "step", where).get<int64_t>();

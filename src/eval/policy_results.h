@@ -17,6 +17,10 @@ struct ModelInfo {
   std::string dir, arch, keys_method, keys_file, schedule;
   int64_t train_seed = 0, step = 0;
   int64_t num_keys = 0;  // key-state tokens (cotpc); 0 for dt and bc, and in results written before the field
+  // The concept spec the keys came from: its path and K descriptions (empty
+  // for dt, bc, all-states and in results written before the fields).
+  std::string keys_concepts;
+  std::vector<std::string> concept_names;
 };
 
 struct PolicyResults {

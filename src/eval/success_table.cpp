@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include "concepts/concept_spec.h"
@@ -14,18 +15,21 @@ namespace ig::eval {
 
 namespace {
 
-// K of the task's bundled concept spec (0 when there is none): the key count
-// every key source gives unless it was made from another spec.
-int64_t bundled_num_keys(const std::string& task) {
-  static std::map<std::string, int64_t> cache;
+// The task's bundled concept spec's K descriptions (empty when there is
+// none): the spec every key source uses unless its keys were grounded from
+// another one. Read once per task; the mutex makes the cache safe to share.
+const std::vector<std::string>& bundled_concept_names(const std::string& task) {
+  static std::mutex mutex;
+  static std::map<std::string, std::vector<std::string>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
   const auto it = cache.find(task);
   if (it != cache.end()) return it->second;
-  int64_t k = 0;
+  std::vector<std::string> names;
   try {
-    k = read_concept_spec(bundled_concept_path(task)).K();
+    for (const auto& c : read_concept_spec(bundled_concept_path(task)).concepts) names.push_back(c.description);
   } catch (const Error&) {
   }
-  return cache[task] = k;
+  return cache[task] = names;
 }
 
 }  // namespace
@@ -34,11 +38,19 @@ std::string keys_label(const PolicyResults& r) {
   const auto& m = r.model;
   std::string label = m.keys_method.empty() ? std::string("?") : m.keys_method;
   // Keys from another concept spec (e.g. the reference's K 2 for TurnFaucet
-  // beside our K 5) are another source: they must not pool with the bundled
-  // spec's rows. all-states has one "key" per observation.
-  const int64_t bundled = m.num_keys > 0 && m.keys_method != "all-states" ? bundled_num_keys(r.task) : 0;
-  if (bundled > 0 && m.num_keys != bundled) label += ", K " + std::to_string(m.num_keys);
-  return label;
+  // beside our K 5, or an LLM's spec) are another source: they must not pool
+  // with the bundled spec's rows. all-states has one "key" per observation.
+  if (m.num_keys <= 0 || m.keys_method == "all-states") return label;
+  const auto& bundled = bundled_concept_names(r.task);
+  if (bundled.empty()) return label;
+  const auto bundled_k = static_cast<int64_t>(bundled.size());
+  // Results written before concept_names was recorded: K is all there is.
+  const bool other_spec = m.concept_names.empty() ? m.num_keys != bundled_k : m.concept_names != bundled;
+  if (!other_spec) return label;
+  // Another K says it (and labels the same as results without concept_names);
+  // the same K needs the spec's name.
+  if (m.num_keys != bundled_k) return label + ", K " + std::to_string(m.num_keys);
+  return label + ", " + (m.keys_concepts.empty() ? std::string("other concepts") : m.keys_concepts);
 }
 
 std::string method_label(const PolicyResults& r) {

@@ -85,6 +85,15 @@ TEST_F(PolicyCli, TrainEvalTableEndToEnd) {
     const auto r = ig::eval::read_results(p(m + "_seen.json"));
     EXPECT_EQ(r.episodes.size(), 2u);
     EXPECT_EQ(r.model.step, 8);
+    // The keys' concept spec travels checkpoint -> results (tables tell specs apart by it).
+    if (m == "m") {
+      const auto keys = ig::read_json(data.keys);
+      EXPECT_EQ(r.model.keys_concepts, keys.at("concepts").get<std::string>());
+      EXPECT_EQ(r.model.concept_names, keys.at("concept_names").get<std::vector<std::string>>());
+      EXPECT_FALSE(r.model.concept_names.empty());
+    } else {
+      EXPECT_TRUE(r.model.keys_concepts.empty() && r.model.concept_names.empty());
+    }
     const auto u = run("policy eval --model " + p(m) + " --split unseen --episodes 2 --envs 2 --max-steps 10 --out " +
                        p(m + "_unseen.json"));
     ASSERT_EQ(u.code, 0) << u.err;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "concepts/concept_spec.h"
 #include "core/error.h"
 #include "core/files/json_file.h"
 #include "core/progress.h"
@@ -178,6 +179,8 @@ TEST(Results, RoundTripThroughTheFile) {
   const std::string dir = scratch("results_file");
   auto r = results("m", "cotpc", "infoground", "PickCube", "seen", 500, 3, 4);
   r.model.num_keys = 2;
+  r.model.keys_concepts = "concepts/reference/PickCube.json";
+  r.model.concept_names = {"grasped", "at the goal"};
   r.episodes[1].first_success_step = 57;
   r.episodes[1].config.reset_kwargs = {{"model_id", "x"}};
   eval::write_results(dir + "/r.json", r);
@@ -186,6 +189,8 @@ TEST(Results, RoundTripThroughTheFile) {
   EXPECT_EQ(back.model.keys_method, "infoground");
   EXPECT_EQ(back.model.step, 500);
   EXPECT_EQ(back.model.num_keys, 2);
+  EXPECT_EQ(back.model.keys_concepts, r.model.keys_concepts);
+  EXPECT_EQ(back.model.concept_names, r.model.concept_names);
   EXPECT_DOUBLE_EQ(back.success_rate(), 0.75);
   EXPECT_DOUBLE_EQ(back.subtask_rates().at("grasp"), 1.0);
   expect_same_outcomes(back.episodes, r.episodes);
@@ -251,4 +256,38 @@ TEST(SuccessTable, KeysFromAnotherConceptSpecAreARowOfTheirOwn) {
   EXPECT_EQ(t[2].rows, (std::vector<std::string>{"infoground", "oracle", "infoground, K 2", "oracle, K 2"}));
   // Table 4 compares the bundled spec's VLM groundings only.
   EXPECT_EQ(t[3].rows, (std::vector<std::string>{"VLM + KSL-Net + MIB (InfoGround)"}));
+}
+
+TEST(SuccessTable, KeysFromAnotherSpecWithTheSameKAreNamedByTheirSpec) {
+  // An LLM's spec with the bundled spec's K: K alone cannot tell them apart,
+  // the recorded descriptions do.
+  std::vector<std::string> bundled;
+  for (const auto& c : read_concept_spec(bundled_concept_path("PickCube")).concepts) bundled.push_back(c.description);
+  auto run = [&](const std::string& dir, std::vector<std::string> names, const std::string& spec, int successes) {
+    auto r = results(dir, "cotpc", "infoground", "PickCube", "seen", 200, successes, 4);
+    r.model.num_keys = static_cast<int64_t>(bundled.size());
+    r.model.concept_names = std::move(names);
+    r.model.keys_concepts = spec;
+    return r;
+  };
+  auto llm = bundled;
+  llm[0] = "The gripper is above the cube.";
+  const std::vector<eval::PolicyResults> rs = {run("a", bundled, "concepts/PickCube.json", 4),
+                                               run("b", {}, "", 2),  // before concept_names: bundled by K
+                                               run("c", llm, "out/llm/PickCube.json", 0), run("d", llm, "", 1)};
+  EXPECT_EQ(eval::keys_label(rs[0]), "infoground");
+  EXPECT_EQ(eval::keys_label(rs[1]), "infoground");
+  EXPECT_EQ(eval::keys_label(rs[2]), "infoground, out/llm/PickCube.json");
+  EXPECT_EQ(eval::keys_label(rs[3]), "infoground, other concepts");
+  const auto t = eval::success_tables(rs);
+  ASSERT_EQ(t[0].rows.size(), 3u);
+  EXPECT_EQ(t[0].rows[0], "CoTPC (infoground)");
+  EXPECT_DOUBLE_EQ(t[0].cells[0][0].mean, 75.0);  // a and b pooled
+  EXPECT_EQ(t[0].cells[0][0].n, 2);
+  // Another spec with another K keeps the K label whether or not the names were recorded.
+  auto k2 = run("e", {"one", "two"}, "concepts/reference/PickCube.json", 1);
+  k2.model.num_keys = 2;
+  EXPECT_EQ(eval::keys_label(k2), "infoground, K 2");
+  k2.model.concept_names.clear();
+  EXPECT_EQ(eval::keys_label(k2), "infoground, K 2");
 }

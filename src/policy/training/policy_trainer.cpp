@@ -193,6 +193,9 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
       for (const auto& d : data.demos)
         episodes.push_back({{"episode_id", d.episode_id}, {"seed", d.episode_seed}, {"reset_kwargs", d.reset_kwargs}});
       meta["train_episodes"] = episodes;
+      // Not in `run`: checkpoints written before the field must still resume.
+      if (!data.keys_concept_names.empty())
+        meta["keys_concepts"] = {{"path", data.keys_concepts}, {"names", data.keys_concept_names}};
       save_checkpoint(opt.out_dir, net, &optimizer, meta);
     }
   }

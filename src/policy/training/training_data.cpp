@@ -93,6 +93,8 @@ TrainingData load_training_data(const std::string& demos_path, const std::string
       fail(keys_path, "task", "'" + keys.task + "', but " + demos_path + " is " + d.task);
     d.keys_path = keys_path;
     d.keys_method = keys.method;
+    d.keys_concepts = keys.concepts;
+    d.keys_concept_names = keys.concept_names;
     d.num_keys = keys.K();
   }
   const auto& eps = reader.meta().at("episodes");

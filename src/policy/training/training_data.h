@@ -34,6 +34,11 @@ struct PolicyDemo {
 
 struct TrainingData {
   std::string task, env_id, demos_path, keys_path, keys_method;
+  // The concept spec the keys were grounded from (the keys file's `concepts`
+  // path and its K descriptions; empty without a keys file and for
+  // all-states): tables tell keys from different specs apart by them.
+  std::string keys_concepts;
+  std::vector<std::string> keys_concept_names;
   int64_t demos_in_file = 0;
   int64_t state_dim = 0, action_dim = 0, num_keys = 0;
   int64_t max_obs = 0;  // longest trajectory in obs (T+1), over the chosen demos
