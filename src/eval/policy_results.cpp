@@ -1,5 +1,7 @@
 #include "eval/policy_results.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/files/json_file.h"
 
@@ -73,8 +75,15 @@ PolicyResults results_from_json(const nlohmann::json& j, const std::string& wher
     r.model.keys_method = m.value("keys_method", "");
     r.model.keys_file = m.value("keys_file", "");
     r.model.num_keys = m.value("num_keys", int64_t{0});
+    if (m.contains("keys_concepts") && !m["keys_concepts"].is_string())
+      fail(where, "model.keys_concepts", "must be a string (the keys' concept spec path)");
     r.model.keys_concepts = m.value("keys_concepts", "");
-    r.model.concept_names = m.value("concept_names", std::vector<std::string>{});
+    if (m.contains("concept_names")) {
+      const auto& names = m["concept_names"];
+      if (!names.is_array() || !std::all_of(names.begin(), names.end(), [](const auto& n) { return n.is_string(); }))
+        fail(where, "model.concept_names", "must be an array of strings (the keys' concept descriptions)");
+      r.model.concept_names = names.get<std::vector<std::string>>();
+    }
     r.model.schedule = m.value("schedule", "");
     r.model.train_seed = m.value("train_seed", int64_t{0});
     r.model.step = require(m, "step", where).get<int64_t>();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -10,26 +11,31 @@
 
 #include "concepts/concept_spec.h"
 #include "core/error.h"
+#include "core/files/file_digest.h"
+#include "core/paths.h"
 
 namespace ig::eval {
 
 namespace {
 
-// The task's bundled concept spec's K descriptions (empty when there is
-// none): the spec every key source uses unless its keys were grounded from
-// another one. Read once per task; the mutex makes the cache safe to share.
-const std::vector<std::string>& bundled_concept_names(const std::string& task) {
+// The K descriptions of a concept spec under the data directory
+// (concepts/TASK.json, the bundled one; concepts/reference/TASK.json, the
+// reference implementation's key states), empty when there is none. Read
+// once per file; the mutex makes the cache safe to share.
+const std::vector<std::string>& spec_descriptions(const std::string& relative) {
   static std::mutex mutex;
   static std::map<std::string, std::vector<std::string>> cache;
   const std::lock_guard<std::mutex> lock(mutex);
-  const auto it = cache.find(task);
+  const auto it = cache.find(relative);
   if (it != cache.end()) return it->second;
   std::vector<std::string> names;
+  const std::string path = data_path(relative);
   try {
-    for (const auto& c : read_concept_spec(bundled_concept_path(task)).concepts) names.push_back(c.description);
+    if (std::filesystem::exists(path))
+      for (const auto& c : read_concept_spec(path).concepts) names.push_back(c.description);
   } catch (const Error&) {
   }
-  return cache[task] = names;
+  return cache[relative] = names;
 }
 
 }  // namespace
@@ -37,20 +43,28 @@ const std::vector<std::string>& bundled_concept_names(const std::string& task) {
 std::string keys_label(const PolicyResults& r) {
   const auto& m = r.model;
   std::string label = m.keys_method.empty() ? std::string("?") : m.keys_method;
-  // Keys from another concept spec (e.g. the reference's K 2 for TurnFaucet
-  // beside our K 5, or an LLM's spec) are another source: they must not pool
-  // with the bundled spec's rows. all-states has one "key" per observation.
+  // Keys from another concept spec (the reference's K 2 for TurnFaucet beside
+  // our K 5, an LLM's spec) are another source: they must not pool with the
+  // bundled spec's rows. all-states has one "key" per observation.
   if (m.num_keys <= 0 || m.keys_method == "all-states") return label;
-  const auto& bundled = bundled_concept_names(r.task);
+  const auto& bundled = spec_descriptions("concepts/" + r.task + ".json");
   if (bundled.empty()) return label;
-  const auto bundled_k = static_cast<int64_t>(bundled.size());
-  // Results written before concept_names was recorded: K is all there is.
-  const bool other_spec = m.concept_names.empty() ? m.num_keys != bundled_k : m.concept_names != bundled;
-  if (!other_spec) return label;
-  // Another K says it (and labels the same as results without concept_names);
-  // the same K needs the spec's name.
-  if (m.num_keys != bundled_k) return label + ", K " + std::to_string(m.num_keys);
-  return label + ", " + (m.keys_concepts.empty() ? std::string("other concepts") : m.keys_concepts);
+  const std::string other_k = ", K " + std::to_string(m.num_keys);
+  // Results written before concept_names: K is all there is (every such
+  // run with another K used the reference's spec).
+  if (m.concept_names.empty()) return m.num_keys != static_cast<int64_t>(bundled.size()) ? label + other_k : label;
+  if (m.concept_names == bundled) return label;
+  // The reference's spec keeps the label older files give it.
+  if (m.concept_names == spec_descriptions("concepts/reference/" + r.task + ".json")) return label + other_k;
+  // Any other spec: its file's name and a digest of its descriptions, so one
+  // spec pools wherever its file lay and two specs never do.
+  std::string joined;
+  for (const auto& n : m.concept_names) joined += n + '\n';
+  char digest[9];
+  std::snprintf(digest, sizeof digest, "%08x", bytes_crc32(joined));
+  const std::string file = m.keys_concepts.empty() ? std::string("concepts")
+                                                   : std::filesystem::path(m.keys_concepts).filename().string();
+  return label + ", " + file + " " + digest;
 }
 
 std::string method_label(const PolicyResults& r) {

@@ -107,6 +107,24 @@ TEST_F(PolicyCli, TrainEvalTableEndToEnd) {
   EXPECT_NE(tab.out.find("CoTPC (oracle)"), std::string::npos) << tab.out;
 }
 
+// A checkpoint written before `keys_concepts` was recorded (2026-12-18)
+// resumes: the field is outside `run`, and the resumed checkpoints carry it.
+TEST_F(PolicyCli, ACheckpointWrittenBeforeKeysConceptsResumes) {
+  fs::copy(p("m"), p("pre_field"), fs::copy_options::recursive);
+  fs::remove(p("pre_field/checkpoint_000008.pt"));
+  fs::remove(p("pre_field/checkpoint_000008.json"));
+  auto j = ig::read_json(p("pre_field/checkpoint_000004.json"));
+  ASSERT_TRUE(j.contains("keys_concepts"));
+  j.erase("keys_concepts");
+  ig::write_json_atomic(p("pre_field/checkpoint_000004.json"), j);
+  ig::write_json_atomic(p("pre_field/latest.json"), j);
+  const auto r = run(train("--keys " + data.keys + " --arch cotpc" + tiny + " --out " + p("pre_field")));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("resuming at step 4"), std::string::npos) << r.out;
+  const auto resumed = ig::read_json(p("pre_field/checkpoint_000008.json"));
+  EXPECT_EQ(resumed.at("keys_concepts"), ig::read_json(p("m/checkpoint_000008.json")).at("keys_concepts"));
+}
+
 TEST_F(PolicyCli, KilledTrainingResumesToTheSameWeights) {
   const std::string args = "--quiet --threads 1 policy train --demos " + data.demos + " --keys " + data.keys +
                            " --arch cotpc --schedule demo --steps 40 --batch 4 --checkpoint-every 5 --embed 32 "

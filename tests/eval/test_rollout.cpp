@@ -196,6 +196,17 @@ TEST(Results, RoundTripThroughTheFile) {
   expect_same_outcomes(back.episodes, r.episodes);
   EXPECT_EQ(back.episodes[1].config.reset_kwargs, r.episodes[1].config.reset_kwargs);
   EXPECT_THROW(eval::read_results(dir + "/missing.json"), Error);
+  for (const nlohmann::json bad : {nlohmann::json("x"), nlohmann::json::array({1})}) {
+    auto j = read_json(dir + "/r.json");
+    j["model"]["concept_names"] = bad;
+    write_json_atomic(dir + "/names.json", j);
+    try {
+      eval::read_results(dir + "/names.json");
+      ADD_FAILURE() << "malformed concept_names accepted: " << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("model.concept_names"), std::string::npos) << e.what();
+    }
+  }
   write_json_atomic(dir + "/bad.json", {{"kind", "policy-eval"}, {"version", 1}});
   EXPECT_THROW(eval::read_results(dir + "/bad.json"), Error);
   fs::remove_all(dir);
@@ -258,36 +269,53 @@ TEST(SuccessTable, KeysFromAnotherConceptSpecAreARowOfTheirOwn) {
   EXPECT_EQ(t[3].rows, (std::vector<std::string>{"VLM + KSL-Net + MIB (InfoGround)"}));
 }
 
-TEST(SuccessTable, KeysFromAnotherSpecWithTheSameKAreNamedByTheirSpec) {
-  // An LLM's spec with the bundled spec's K: K alone cannot tell them apart,
-  // the recorded descriptions do.
-  std::vector<std::string> bundled;
-  for (const auto& c : read_concept_spec(bundled_concept_path("PickCube")).concepts) bundled.push_back(c.description);
+TEST(SuccessTable, KeysFromAnotherSpecAreNamedByTheirSpecWhateverTheirK) {
+  // K alone cannot tell an LLM's spec from the bundled one (same K) or from
+  // the reference's (same K): the recorded descriptions do.
+  auto descriptions = [](const std::string& relative) {
+    std::vector<std::string> names;
+    for (const auto& c : read_concept_spec(std::string(IG_SOURCE_DIR) + "/" + relative).concepts)
+      names.push_back(c.description);
+    return names;
+  };
+  const auto bundled = descriptions("concepts/StackCube.json"), reference = descriptions("concepts/reference/StackCube.json");
+  ASSERT_EQ(reference.size(), 3u);
   auto run = [&](const std::string& dir, std::vector<std::string> names, const std::string& spec, int successes) {
-    auto r = results(dir, "cotpc", "infoground", "PickCube", "seen", 200, successes, 4);
-    r.model.num_keys = static_cast<int64_t>(bundled.size());
+    auto r = results(dir, "cotpc", "infoground", "StackCube", "seen", 200, successes, 4);
+    r.model.num_keys = names.empty() ? static_cast<int64_t>(bundled.size()) : static_cast<int64_t>(names.size());
     r.model.concept_names = std::move(names);
     r.model.keys_concepts = spec;
     return r;
   };
-  auto llm = bundled;
-  llm[0] = "The gripper is above the cube.";
-  const std::vector<eval::PolicyResults> rs = {run("a", bundled, "concepts/PickCube.json", 4),
-                                               run("b", {}, "", 2),  // before concept_names: bundled by K
-                                               run("c", llm, "out/llm/PickCube.json", 0), run("d", llm, "", 1)};
+  auto llm = bundled;  // same K as the bundled spec
+  llm[0] = "The gripper is above the red cube.";
+  auto llm3 = reference;  // same K as the reference's
+  llm3[2] = "The red cube rests on the green one.";
+  const std::vector<eval::PolicyResults> rs = {
+      run("a", bundled, "concepts/StackCube.json", 4),
+      run("b", {}, "", 2),  // written before concept_names: bundled by K
+      run("c", llm, "out/llm/StackCube.json", 0),
+      run("d", llm, "/elsewhere/./StackCube.json", 2),  // the same spec at another path: pools with c
+      run("e", reference, "/work/concepts/reference/StackCube.json", 1),
+      run("f", llm3, "out/llm3/StackCube.json", 3)};
   EXPECT_EQ(eval::keys_label(rs[0]), "infoground");
   EXPECT_EQ(eval::keys_label(rs[1]), "infoground");
-  EXPECT_EQ(eval::keys_label(rs[2]), "infoground, out/llm/PickCube.json");
-  EXPECT_EQ(eval::keys_label(rs[3]), "infoground, other concepts");
+  const std::string llm_label = eval::keys_label(rs[2]);
+  EXPECT_EQ(llm_label.rfind("infoground, StackCube.json ", 0), 0u) << llm_label;
+  EXPECT_EQ(eval::keys_label(rs[3]), llm_label);
+  EXPECT_EQ(eval::keys_label(rs[4]), "infoground, K 3");  // as results without concept_names label it
+  const std::string llm3_label = eval::keys_label(rs[5]);
+  EXPECT_NE(llm3_label, "infoground, K 3");
+  EXPECT_NE(llm3_label, llm_label);
+  auto old_reference = rs[4];
+  old_reference.model.concept_names.clear();
+  EXPECT_EQ(eval::keys_label(old_reference), "infoground, K 3");
   const auto t = eval::success_tables(rs);
-  ASSERT_EQ(t[0].rows.size(), 3u);
+  ASSERT_EQ(t[0].rows.size(), 4u);
   EXPECT_EQ(t[0].rows[0], "CoTPC (infoground)");
-  EXPECT_DOUBLE_EQ(t[0].cells[0][0].mean, 75.0);  // a and b pooled
-  EXPECT_EQ(t[0].cells[0][0].n, 2);
-  // Another spec with another K keeps the K label whether or not the names were recorded.
-  auto k2 = run("e", {"one", "two"}, "concepts/reference/PickCube.json", 1);
-  k2.model.num_keys = 2;
-  EXPECT_EQ(eval::keys_label(k2), "infoground, K 2");
-  k2.model.concept_names.clear();
-  EXPECT_EQ(eval::keys_label(k2), "infoground, K 2");
+  EXPECT_DOUBLE_EQ(t[0].cells[0][1].mean, 75.0);  // a and b pooled (column 1: StackCube)
+  EXPECT_EQ(t[0].cells[0][1].n, 2);
+  const auto row = std::find(t[0].rows.begin(), t[0].rows.end(), "CoTPC (" + llm_label + ")");
+  ASSERT_NE(row, t[0].rows.end());
+  EXPECT_EQ(t[0].cells[static_cast<size_t>(row - t[0].rows.begin())][1].n, 2);  // c and d pooled
 }

@@ -9,6 +9,11 @@
 
 namespace ig {
 
+uint32_t bytes_crc32(const std::string& bytes) {
+  return static_cast<uint32_t>(
+      crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
+}
+
 FileDigest file_digest(const std::string& path, const std::string& field) {
   std::ifstream f(path, std::ios::binary);
   if (!f) fail(path, field, "cannot be opened");

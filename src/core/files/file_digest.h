@@ -13,6 +13,9 @@ struct FileDigest {
   uint32_t crc = 0;  // zlib's CRC-32
 };
 
+// zlib's CRC-32 of bytes in memory (a short, stable digest of a text).
+uint32_t bytes_crc32(const std::string& bytes);
+
 // Throws "PATH: FIELD: cannot be opened".
 FileDigest file_digest(const std::string& path, const std::string& field);
 
