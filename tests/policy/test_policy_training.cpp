@@ -92,6 +92,8 @@ TEST(TrainingSchedule, LearningRateIsTheReferences) {
   EXPECT_THROW(training_schedule("fast"), ig::Error);
   EXPECT_EQ(training_schedule("reference").steps, 1600000);
   EXPECT_EQ(training_schedule("reference").batch, 256);
+  EXPECT_EQ(training_schedule("cpu-long").steps, 2 * training_schedule("cpu").steps);
+  EXPECT_EQ(training_schedule("cpu-long").batch, training_schedule("cpu").batch);
 }
 
 TEST(ChooseDemos, SeededPermutationAndBalance) {

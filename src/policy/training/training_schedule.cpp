@@ -19,6 +19,8 @@ std::vector<TrainingSchedule> training_schedules() {
        "the reference CoTPC scripts: 1.6M iterations of batch 256 (months on 2 CPU cores)"},
       {"cpu", 8000, 64, 400, 1000,
        "the documented CPU schedule (docs/policy.md): 8000 iterations of batch 64, warm-up 400"},
+      {"cpu-long", 16000, 64, 800, 1000,
+       "twice the CPU schedule, for PegInsertionSide's longer demos (docs/policy.md): 16000 iterations of batch 64"},
       {"cpu-short", 2000, 64, 100, 500,
        "a quarter of the CPU schedule, for learning curves and quick comparisons"},
       {"demo", 600, 32, 50, 300, "make demo: 600 iterations of batch 32 (minutes; a smoke run, not a result)"},
