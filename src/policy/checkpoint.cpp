@@ -1,5 +1,6 @@
 #include "policy/checkpoint.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
@@ -22,6 +23,53 @@ std::string meta_name(int64_t step) {
   char b[64];
   std::snprintf(b, sizeof b, "checkpoint_%06lld.json", static_cast<long long>(step));
   return b;
+}
+
+// The types of the fields readers take as given (policy eval, resume): a
+// hand-edited or damaged field is a one-line error naming it, not a JSON
+// library's type error.
+void check_field_types(const nlohmann::json& m, const std::string& path) {
+  using Json = nlohmann::json;
+  // obj[field], when present, must satisfy ok
+  const auto want = [&](const Json& obj, const std::string& where, const char* field, bool (*ok)(const Json&),
+                        const char* what) {
+    const auto it = obj.find(field);
+    if (it != obj.end() && !ok(*it)) fail(path, where + field, std::string("must be ") + what);
+  };
+  const auto is_string = [](const Json& v) { return v.is_string(); };
+  const auto is_object = [](const Json& v) { return v.is_object(); };
+  want(m, "", "task", is_string, "a string (the task's name)");
+  want(m, "", "weights", is_string, "a string (the weights file's name)");
+  want(m, "", "weights_bytes", [](const Json& v) { return v.is_number_unsigned(); }, "a non-negative integer");
+  want(m, "", "weights_crc32", [](const Json& v) { return v.is_number_unsigned() && v.get<uint64_t>() <= 0xffffffffu; },
+       "a 32-bit unsigned integer");
+  want(m, "", "train_episodes", [](const Json& v) { return v.is_array(); }, "an array (the training configurations)");
+  want(m, "", "run", is_object, "an object (the training run's identity)");
+  if (const auto r = m.find("run"); r != m.end()) {
+    for (const char* f : {"keys_method", "keys", "schedule"}) want(*r, "run.", f, is_string, "a string");
+    want(*r, "run.", "seed", [](const Json& v) { return v.is_number_integer(); }, "an integer");
+  }
+  // what a resumed training reads
+  want(m, "", "sampler_rng", is_string, "a string (the window sampler's state)");
+  want(m, "", "history", [](const Json& v) { return v.is_array(); }, "an array (the loss history)");
+  want(m, "", "seconds", [](const Json& v) { return v.is_number(); }, "a number (training seconds so far)");
+  want(m, "", "recent_losses", is_object, "an object (the last steps' losses: action, key)");
+  if (const auto l = m.find("recent_losses"); l != m.end())
+    for (const char* f : {"action", "key"})
+      want(*l, "recent_losses.", f,
+           [](const Json& v) {
+             return v.is_array() && std::all_of(v.begin(), v.end(), [](const Json& x) { return x.is_number(); });
+           },
+           "an array of numbers");
+  want(m, "", "keys_concepts", is_object, "an object (the keys' concept spec: path, names)");
+  if (const auto k = m.find("keys_concepts"); k != m.end()) {
+    want(*k, "keys_concepts.", "path", is_string, "a string");
+    want(*k, "keys_concepts.", "names",
+         [](const Json& v) {
+           return v.is_array() && std::all_of(v.begin(), v.end(), [](const Json& n) { return n.is_string(); });
+         },
+         "an array of strings");
+  }
 }
 
 }  // namespace
@@ -70,6 +118,7 @@ nlohmann::json read_checkpoint_meta(const std::string& dir, int64_t step) {
     if (!m.contains(f)) fail(path, f, "missing");
   if (!m.at("step").is_number_integer() || m.at("step").get<int64_t>() != step)
     fail(path, "step", "does not match the file name's step " + std::to_string(step));
+  check_field_types(m, path);
   policy_config_from_json(m.at("config"), path);  // validates
   return m;
 }

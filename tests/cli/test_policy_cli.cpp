@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -311,6 +312,24 @@ TEST_F(PolicyCli, EvalBadInputs) {
   meta["task"] = "StackCube";
   ig::write_json_atomic(newest, meta);
   expect_error("policy eval --model " + p("stack") + " --split unseen --episodes 1 --out " + out, "state_dim", out);
+  // Damaged metadata fields: each named, in one line, not a JSON library's type error.
+  const std::vector<std::pair<std::string, nlohmann::json>> damage = {
+      {"/keys_concepts", 7},          {"/keys_concepts/names", nlohmann::json::array({"a", 2})}, {"/run/seed", "zero"},
+      {"/run/keys_method", nullptr}, {"/task", 3},                        {"/weights_crc32", -1},
+      {"/recent_losses/key", nlohmann::json::array({"x"})}, {"/train_episodes", "all"}};
+  for (const auto& [pointer, value] : damage) {
+    fs::remove_all(p("damaged"));
+    fs::copy(p("m"), p("damaged"), fs::copy_options::recursive);
+    const auto steps = ig::policy::checkpoint_steps(p("damaged"));
+    const std::string weights = p("damaged/" + ig::policy::checkpoint_weights_name(steps.back()));
+    const std::string path = weights.substr(0, weights.size() - 3) + ".json";  // checkpoint_<step>.pt -> .json
+    auto m = ig::read_json(path);
+    m[nlohmann::json::json_pointer(pointer)] = value;
+    ig::write_json_atomic(path, m);
+    std::string field = pointer.substr(1);
+    std::replace(field.begin(), field.end(), '/', '.');
+    expect_error("policy eval --model " + p("damaged") + " --out " + out, path + ": " + field, out);
+  }
   // A truncated checkpoint.
   fs::copy(p("m"), p("trunc"), fs::copy_options::recursive);
   const auto pt = p("trunc/" + ig::policy::checkpoint_weights_name(8));
