@@ -1,7 +1,5 @@
 #include "eval/policy_results.h"
 
-#include <algorithm>
-
 #include "core/error.h"
 #include "core/files/json_file.h"
 
@@ -66,52 +64,45 @@ PolicyResults results_from_json(const nlohmann::json& j, const std::string& wher
   if (j.value("version", 0) != kResultsVersion)
     fail(where, "version", "unsupported version (this program reads " + std::to_string(kResultsVersion) + ")");
   PolicyResults r;
-  try {
-    r.task = require(j, "task", where).get<std::string>();
-    r.split = require(j, "split", where).get<std::string>();
-    const auto& m = require(j, "model", where);
-    r.model.dir = m.value("dir", "");
-    r.model.arch = require(m, "arch", where).get<std::string>();
-    r.model.keys_method = m.value("keys_method", "");
-    r.model.keys_file = m.value("keys_file", "");
-    r.model.num_keys = m.value("num_keys", int64_t{0});
-    if (m.contains("keys_concepts") && !m["keys_concepts"].is_string())
-      fail(where, "model.keys_concepts", "must be a string (the keys' concept spec path)");
-    r.model.keys_concepts = m.value("keys_concepts", "");
-    if (m.contains("concept_names")) {
-      const auto& names = m["concept_names"];
-      if (!names.is_array() || !std::all_of(names.begin(), names.end(), [](const auto& n) { return n.is_string(); }))
-        fail(where, "model.concept_names", "must be an array of strings (the keys' concept descriptions)");
-      r.model.concept_names = names.get<std::vector<std::string>>();
-    }
-    r.model.schedule = m.value("schedule", "");
-    r.model.train_seed = m.value("train_seed", int64_t{0});
-    r.model.step = require(m, "step", where).get<int64_t>();
-    const auto& ev = require(j, "eval", where);
-    r.envs = ev.value("envs", int64_t{0});
-    r.max_steps = ev.value("max_steps", int64_t{0});
-    r.seed = ev.value("seed", uint64_t{0});
-    const auto& eps = require(j, "episodes", where);
-    if (!eps.is_array() || eps.empty()) fail(where, "episodes", "must be a non-empty array");
-    for (size_t i = 0; i < eps.size(); ++i) {
-      const auto& e = eps[i];
-      EpisodeOutcome o;
-      o.index = e.at("index").get<int64_t>();
-      o.config.seed = e.at("seed").get<uint64_t>();
-      o.config.reset_kwargs = e.value("reset_kwargs", nlohmann::json::object());
-      o.success = e.at("success").get<bool>();
-      o.first_success_step = e.value("first_success_step", int64_t{-1});
-      o.steps = e.value("steps", int64_t{0});
-      o.subtasks = e.value("subtasks", std::map<std::string, bool>{});
-      r.episodes.push_back(std::move(o));
-    }
-    const auto& s = j.value("summary", nlohmann::json::object());
-    r.timing.seconds = s.value("seconds", 0.0);
-    r.timing.network_seconds = s.value("network_seconds", 0.0);
-    r.timing.physics_seconds = s.value("physics_seconds", 0.0);
-  } catch (const nlohmann::json::exception& e) {
-    fail(where, "episodes", std::string("malformed: ") + e.what());
+  r.task = require_as<std::string>(j, "task", where, "task");
+  r.split = require_as<std::string>(j, "split", where, "split");
+  const auto& m = require(j, "model", where);
+  if (!m.is_object()) fail(where, "model", "must be an object (the evaluated model)");
+  const auto str = [&](const char* key, const char* field) { return value_as<std::string>(m, key, where, field, ""); };
+  r.model.dir = str("dir", "model.dir");
+  r.model.arch = require_as<std::string>(m, "arch", where, "model.arch");
+  r.model.keys_method = str("keys_method", "model.keys_method");
+  r.model.keys_file = str("keys_file", "model.keys_file");
+  r.model.num_keys = value_as<int64_t>(m, "num_keys", where, "model.num_keys", 0);
+  r.model.keys_concepts = str("keys_concepts", "model.keys_concepts");
+  r.model.concept_names =
+      value_as<std::vector<std::string>>(m, "concept_names", where, "model.concept_names", {});
+  r.model.schedule = str("schedule", "model.schedule");
+  r.model.train_seed = value_as<int64_t>(m, "train_seed", where, "model.train_seed", 0);
+  r.model.step = require_as<int64_t>(m, "step", where, "model.step");
+  const auto& ev = require(j, "eval", where);
+  r.envs = value_as<int64_t>(ev, "envs", where, "eval.envs", 0);
+  r.max_steps = value_as<int64_t>(ev, "max_steps", where, "eval.max_steps", 0);
+  r.seed = value_as<uint64_t>(ev, "seed", where, "eval.seed", 0);
+  const auto& eps = require(j, "episodes", where);
+  if (!eps.is_array() || eps.empty()) fail(where, "episodes", "must be a non-empty array");
+  for (size_t i = 0; i < eps.size(); ++i) {
+    const auto& e = eps[i];
+    const std::string at = "episodes[" + std::to_string(i) + "].";
+    EpisodeOutcome o;
+    o.index = require_as<int64_t>(e, "index", where, at + "index");
+    o.config.seed = require_as<uint64_t>(e, "seed", where, at + "seed");
+    o.config.reset_kwargs = value_as<nlohmann::json>(e, "reset_kwargs", where, at + "reset_kwargs", nlohmann::json::object());
+    o.success = require_as<bool>(e, "success", where, at + "success");
+    o.first_success_step = value_as<int64_t>(e, "first_success_step", where, at + "first_success_step", -1);
+    o.steps = value_as<int64_t>(e, "steps", where, at + "steps", 0);
+    o.subtasks = value_as<std::map<std::string, bool>>(e, "subtasks", where, at + "subtasks", {});
+    r.episodes.push_back(std::move(o));
   }
+  const auto s = value_as<nlohmann::json>(j, "summary", where, "summary", nlohmann::json::object());
+  r.timing.seconds = value_as<double>(s, "seconds", where, "summary.seconds", 0.0);
+  r.timing.network_seconds = value_as<double>(s, "network_seconds", where, "summary.network_seconds", 0.0);
+  r.timing.physics_seconds = value_as<double>(s, "physics_seconds", where, "summary.physics_seconds", 0.0);
   return r;
 }
 

@@ -196,15 +196,26 @@ TEST(Results, RoundTripThroughTheFile) {
   expect_same_outcomes(back.episodes, r.episodes);
   EXPECT_EQ(back.episodes[1].config.reset_kwargs, r.episodes[1].config.reset_kwargs);
   EXPECT_THROW(eval::read_results(dir + "/missing.json"), Error);
-  for (const nlohmann::json bad : {nlohmann::json("x"), nlohmann::json::array({1})}) {
+  // A mistyped field is named by its path in the file: {JSON pointer, value, name in the error}.
+  const std::vector<std::tuple<std::string, nlohmann::json, std::string>> damage = {
+      {"/model/concept_names", "x", "model.concept_names"},
+      {"/model/concept_names", nlohmann::json::array({1}), "model.concept_names"},
+      {"/model/keys_concepts", 4, "model.keys_concepts"},
+      {"/model/train_seed", "zero", "model.train_seed"},
+      {"/task", 1, "task"},
+      {"/eval/envs", "many", "eval.envs"},
+      {"/episodes/1/success", 3, "episodes[1].success"},
+      {"/episodes/2/subtasks", nlohmann::json::array({"grasp"}), "episodes[2].subtasks"},
+      {"/summary/seconds", "long", "summary.seconds"}};
+  for (const auto& [pointer, bad, field] : damage) {
     auto j = read_json(dir + "/r.json");
-    j["model"]["concept_names"] = bad;
-    write_json_atomic(dir + "/names.json", j);
+    j[nlohmann::json::json_pointer(pointer)] = bad;
+    write_json_atomic(dir + "/damaged.json", j);
     try {
-      eval::read_results(dir + "/names.json");
-      ADD_FAILURE() << "malformed concept_names accepted: " << bad;
+      eval::read_results(dir + "/damaged.json");
+      ADD_FAILURE() << "a mistyped " << field << " was accepted: " << bad;
     } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find("model.concept_names"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(dir + "/damaged.json: " + field + ": "), std::string::npos) << e.what();
     }
   }
   write_json_atomic(dir + "/bad.json", {{"kind", "policy-eval"}, {"version", 1}});
