@@ -81,6 +81,7 @@ PolicyResults results_from_json(const nlohmann::json& j, const std::string& wher
   r.model.train_seed = value_as<int64_t>(m, "train_seed", where, "model.train_seed", 0);
   r.model.step = require_as<int64_t>(m, "step", where, "model.step");
   const auto& ev = require(j, "eval", where);
+  if (!ev.is_object()) fail(where, "eval", "must be an object (the evaluation's settings)");
   r.envs = value_as<int64_t>(ev, "envs", where, "eval.envs", 0);
   r.max_steps = value_as<int64_t>(ev, "max_steps", where, "eval.max_steps", 0);
   r.seed = value_as<uint64_t>(ev, "seed", where, "eval.seed", 0);
@@ -100,6 +101,7 @@ PolicyResults results_from_json(const nlohmann::json& j, const std::string& wher
     r.episodes.push_back(std::move(o));
   }
   const auto s = value_as<nlohmann::json>(j, "summary", where, "summary", nlohmann::json::object());
+  if (!s.is_object()) fail(where, "summary", "must be an object (the run's totals)");
   r.timing.seconds = value_as<double>(s, "seconds", where, "summary.seconds", 0.0);
   r.timing.network_seconds = value_as<double>(s, "network_seconds", where, "summary.network_seconds", 0.0);
   r.timing.physics_seconds = value_as<double>(s, "physics_seconds", where, "summary.physics_seconds", 0.0);

@@ -57,6 +57,11 @@ class PolicyCli : public ::testing::Test {
   }
   static std::string train(const std::string& extra) { return "policy train --demos " + data.demos + " " + extra; }
   static std::string eval(const std::string& extra) { return "policy eval --model " + p("m") + " " + extra; }
+  // DIR/checkpoint_<newest step>.json: what a reader of DIR takes, not latest.json
+  static std::string newest_checkpoint_json(const std::string& dir) {
+    std::string path = dir + "/" + ig::policy::checkpoint_weights_name(ig::policy::checkpoint_steps(dir).back());
+    return path.replace(path.size() - 3, 3, ".json");  // checkpoint_<step>.pt -> .json
+  }
 };
 
 }  // namespace
@@ -306,23 +311,25 @@ TEST_F(PolicyCli, EvalBadInputs) {
   // A model directory for another task (and so another observation size);
   // a reader takes the newest checkpoint's .json, not latest.json.
   fs::copy(p("m"), p("stack"), fs::copy_options::recursive);
-  std::string newest = p("stack/" + ig::policy::checkpoint_weights_name(ig::policy::checkpoint_steps(p("stack")).back()));
-  newest.replace(newest.size() - 3, 3, ".json");  // checkpoint_<step>.pt -> .json
+  const std::string newest = newest_checkpoint_json(p("stack"));
   auto meta = ig::read_json(newest);
   meta["task"] = "StackCube";
   ig::write_json_atomic(newest, meta);
   expect_error("policy eval --model " + p("stack") + " --split unseen --episodes 1 --out " + out, "state_dim", out);
   // Damaged metadata fields: each named, in one line, not a JSON library's type error.
   const std::vector<std::pair<std::string, nlohmann::json>> damage = {
-      {"/keys_concepts", 7},          {"/keys_concepts/names", nlohmann::json::array({"a", 2})}, {"/run/seed", "zero"},
-      {"/run/keys_method", nullptr}, {"/task", 3},                        {"/weights_crc32", -1},
-      {"/recent_losses/key", nlohmann::json::array({"x"})}, {"/train_episodes", "all"}};
+      {"/keys_concepts", 7},
+      {"/keys_concepts/names", nlohmann::json::array({"a", 2})},
+      {"/run/seed", "zero"},
+      {"/run/keys_method", nullptr},
+      {"/task", 3},
+      {"/weights_crc32", -1},
+      {"/recent_losses/key", nlohmann::json::array({"x"})},
+      {"/train_episodes", "all"}};
   for (const auto& [pointer, value] : damage) {
     fs::remove_all(p("damaged"));
     fs::copy(p("m"), p("damaged"), fs::copy_options::recursive);
-    const auto steps = ig::policy::checkpoint_steps(p("damaged"));
-    const std::string weights = p("damaged/" + ig::policy::checkpoint_weights_name(steps.back()));
-    const std::string path = weights.substr(0, weights.size() - 3) + ".json";  // checkpoint_<step>.pt -> .json
+    const std::string path = newest_checkpoint_json(p("damaged"));
     auto m = ig::read_json(path);
     m[nlohmann::json::json_pointer(pointer)] = value;
     ig::write_json_atomic(path, m);

@@ -206,7 +206,9 @@ TEST(Results, RoundTripThroughTheFile) {
       {"/eval/envs", "many", "eval.envs"},
       {"/episodes/1/success", 3, "episodes[1].success"},
       {"/episodes/2/subtasks", nlohmann::json::array({"grasp"}), "episodes[2].subtasks"},
-      {"/summary/seconds", "long", "summary.seconds"}};
+      {"/summary/seconds", "long", "summary.seconds"},
+      {"/eval", 3, "eval"},
+      {"/summary", "none", "summary"}};
   for (const auto& [pointer, bad, field] : damage) {
     auto j = read_json(dir + "/r.json");
     j[nlohmann::json::json_pointer(pointer)] = bad;
