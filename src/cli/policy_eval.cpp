@@ -77,6 +77,7 @@ void run(const EvalArgs& a) {
   r.model.arch = p.net->config().arch;
   r.model.keys_method = run_meta.value("keys_method", "");
   r.model.keys_file = run_meta.value("keys", "");
+  r.model.keys_digest = p.meta.value("keys_digest", "");
   r.model.num_keys = p.net->config().num_keys;
   const auto& spec = p.meta.value("keys_concepts", nlohmann::json::object());
   r.model.keys_concepts = spec.value("path", "");

@@ -10,13 +10,14 @@ namespace {
 
 struct TableArgs {
   std::vector<std::string> results;
-  bool json = false, all_checkpoints = false;
+  bool json = false;
+  ig::eval::TableOptions options;
 };
 
 void run(const TableArgs& a) {
   std::vector<ig::eval::PolicyResults> rs;
   for (const auto& path : a.results) rs.push_back(ig::eval::read_results(path));
-  const auto tables = ig::eval::success_tables(rs, a.all_checkpoints);
+  const auto tables = ig::eval::success_tables(rs, a.options);
   if (a.json)
     std::printf("%s\n", ig::eval::tables_to_json(tables).dump(2).c_str());
   else
@@ -29,8 +30,10 @@ void setup(CLI::App& app) {
   auto* sub = group->add_subcommand("table", "Print the paper's success tables from results files");
   sub->add_option("--results", a->results, "results files (policy eval --out)")->required()->expected(1, -1);
   sub->add_flag("--json", a->json, "JSON instead of markdown tables");
-  sub->add_flag("--all-checkpoints", a->all_checkpoints,
+  sub->add_flag("--all-checkpoints", a->options.all_checkpoints,
                 "average every evaluated checkpoint of a run (default: its newest)");
+  sub->add_flag("--split-keys", a->options.split_keys,
+                "a row per keys file trained on (its name and key-state digest), not per keys method");
   sub->callback([a] { run(*a); });
 }
 

@@ -40,6 +40,7 @@ nlohmann::json to_json(const PolicyResults& r) {
             {"arch", r.model.arch},
             {"keys_method", r.model.keys_method},
             {"keys_file", r.model.keys_file},
+            {"keys_digest", r.model.keys_digest},
             {"num_keys", r.model.num_keys},
             {"keys_concepts", r.model.keys_concepts},
             {"concept_names", r.model.concept_names},
@@ -73,6 +74,7 @@ PolicyResults results_from_json(const nlohmann::json& j, const std::string& wher
   r.model.arch = require_as<std::string>(m, "arch", where, "model.arch");
   r.model.keys_method = str("keys_method", "model.keys_method");
   r.model.keys_file = str("keys_file", "model.keys_file");
+  r.model.keys_digest = str("keys_digest", "model.keys_digest");
   r.model.num_keys = value_as<int64_t>(m, "num_keys", where, "model.num_keys", 0);
   r.model.keys_concepts = str("keys_concepts", "model.keys_concepts");
   r.model.concept_names =

@@ -21,6 +21,9 @@ struct ModelInfo {
   // for dt, bc, all-states and in results written before the fields).
   std::string keys_concepts;
   std::vector<std::string> concept_names;
+  // key_indices_digest of the keys trained on (ground/keys_file.h): empty
+  // for dt, bc, all-states and in results of models trained before the field.
+  std::string keys_digest;
 };
 
 struct PolicyResults {

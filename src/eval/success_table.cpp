@@ -73,6 +73,15 @@ std::string method_label(const PolicyResults& r) {
   return "CoTPC (" + keys_label(r) + ")";
 }
 
+std::string keys_file_suffix(const PolicyResults& r) {
+  const auto& m = r.model;
+  if (m.arch != "cotpc" || m.keys_method == "all-states") return "";
+  std::string s = " [";
+  s += m.keys_file.empty() ? std::string("?") : std::filesystem::path(m.keys_file).filename().string();
+  if (!m.keys_digest.empty()) s += " " + m.keys_digest;
+  return s + "]";
+}
+
 namespace {
 
 // A column: which task and split, and which rate (success or a sub-task).
@@ -101,11 +110,18 @@ TableCell summarise(const std::vector<double>& v) {
   return c;
 }
 
-// The paper's method order; methods not named come after, alphabetically.
+// The paper's method order (a method's rows split by keys file, "M [...]",
+// in M's place); methods not named come after, alphabetically.
 std::vector<std::string> order_rows(std::set<std::string> present, const std::vector<std::string>& preferred) {
   std::vector<std::string> rows;
   for (const auto& p : preferred)
-    if (present.erase(p)) rows.push_back(p);
+    for (auto it = present.begin(); it != present.end();)
+      if (*it == p || it->rfind(p + " [", 0) == 0) {
+        rows.push_back(*it);
+        it = present.erase(it);
+      } else {
+        ++it;
+      }
   rows.insert(rows.end(), present.begin(), present.end());
   return rows;
 }
@@ -143,7 +159,7 @@ SuccessTable build(const std::string& title, const std::vector<Column>& cols,
 
 }  // namespace
 
-std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& results, bool all_checkpoints) {
+std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& results, const TableOptions& options) {
   // One run per (model directory, split): its newest checkpoint unless all are wanted.
   std::map<std::pair<std::string, std::string>, int64_t> newest;
   for (const auto& r : results) {
@@ -152,7 +168,7 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
   }
   std::vector<const PolicyResults*> runs;
   for (const auto& r : results)
-    if (all_checkpoints || r.model.step == newest[{r.model.dir, r.split}]) runs.push_back(&r);
+    if (options.all_checkpoints || r.model.step == newest[{r.model.dir, r.split}]) runs.push_back(&r);
 
   const std::vector<Column> seen = {{"PickCube", "PickCube", "seen", "success"},
                                     {"StackCube", "StackCube", "seen", "success"},
@@ -169,18 +185,26 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
                                       {"Peg insert", "PegInsertionSide", "unseen", "success"}};
   const std::vector<std::string> method_order = {"BC", "DT", "CoTPC (manual-rules)", "CoTPC (infoground)",
                                                  "CoTPC (oracle)"};
-  auto by_method = [](const PolicyResults& r) { return method_label(r); };
-  auto by_keys = [](const PolicyResults& r) { return r.model.arch == "cotpc" ? keys_label(r) : std::string(); };
+  // A row label, split by keys file when asked (an empty label: not in the table).
+  const auto per_keys_file = [&options](auto row_of) {
+    return [&options, row_of](const PolicyResults& r) {
+      const std::string row = row_of(r);
+      return row.empty() || !options.split_keys ? row : row + keys_file_suffix(r);
+    };
+  };
+  auto by_method = per_keys_file([](const PolicyResults& r) { return method_label(r); });
+  auto by_keys = per_keys_file(
+      [](const PolicyResults& r) { return r.model.arch == "cotpc" ? keys_label(r) : std::string(); });
   const std::vector<std::string> key_order = {"all-states", "last-state", "manual-rules", "awe", "uvd",
                                               "clip-threshold", "vlm-only", "ksl-vlm-only", "infoground", "oracle"};
-  auto vlm_only = [](const PolicyResults& r) {
+  auto vlm_only = per_keys_file([](const PolicyResults& r) {
     if (r.model.arch != "cotpc") return std::string();
     const std::string keys = keys_label(r);  // the bundled spec's keys only
     if (keys == "vlm-only") return std::string("VLM argmax");
     if (keys == "ksl-vlm-only") return std::string("VLM + KSL-Net, no boost");
     if (keys == "infoground") return std::string("VLM + KSL-Net + MIB (InfoGround)");
     return std::string();
-  };
+  });
   std::vector<Column> both;
   for (const auto* cs : {&seen, &unseen})
     for (const auto& c : *cs)

@@ -11,7 +11,7 @@
 // A method is "BC", "DT" or "CoTPC (<keys method>)", the keys method with
 // ", K n" when the keys were made from a spec other than the bundled one. A run is one
 // (model directory, split); by default its newest evaluated checkpoint
-// counts, with all_checkpoints every evaluated checkpoint of it does.
+// counts (TableOptions::all_checkpoints: every evaluated checkpoint does).
 // Spread is the sample standard deviation over runs (0 for one run); n is
 // shown with every cell.
 #include <nlohmann/json.hpp>
@@ -35,12 +35,24 @@ struct SuccessTable {
   std::vector<std::vector<TableCell>> cells;  // [row][column]; n == 0: no result
 };
 
-std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& results, bool all_checkpoints = false);
+struct TableOptions {
+  // Every evaluated checkpoint of a run counts, not only its newest.
+  bool all_checkpoints = false;
+  // CoTPC runs on different key states are rows of their own: each label
+  // gets " [<keys file name> <keys digest>]" (the file's name alone for
+  // results without a digest, written before 2026-12-23), so keys made again
+  // by another seed, commit or machine never pool with the first ones.
+  bool split_keys = false;
+};
+
+std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& results, const TableOptions& options = {});
 
 // A run's key source: its keys method, plus ", K n" when its key count is not
 // the task's bundled concept spec's (keys made from another spec).
 std::string keys_label(const PolicyResults& r);
 std::string method_label(const PolicyResults& r);  // "BC", "DT", "CoTPC (<keys_label>)"
+// " [<keys file name> <digest>]" for a CoTPC run on a keys file, "" otherwise.
+std::string keys_file_suffix(const PolicyResults& r);
 // The columns of `t` that hold at least one result, in order (what the
 // markdown and HTML tables show).
 std::vector<size_t> reached_columns(const SuccessTable& t);

@@ -1,8 +1,10 @@
 #include "ground/keys_file.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
+#include "core/files/file_digest.h"
 #include "core/files/json_file.h"
 
 namespace ig {
@@ -104,5 +106,17 @@ void write_keys(const std::string& path, const Keys& k) {
 }
 
 Keys read_keys(const std::string& path) { return keys_from_json(read_json(path), path); }
+
+std::string key_indices_digest(const Keys& k) {
+  std::string text;
+  for (const auto& t : k.trajectories) {
+    text += std::to_string(t.episode_id) + ':';
+    for (const auto& key : t.keys) text += std::to_string(key.index) + ',';
+    text += '\n';
+  }
+  char digest[9];
+  std::snprintf(digest, sizeof digest, "%08x", bytes_crc32(text));
+  return digest;
+}
 
 }  // namespace ig

@@ -43,4 +43,11 @@ Keys keys_from_json(const nlohmann::json& j, const std::string& where);
 void write_keys(const std::string& path, const Keys& k);  // atomic; validates first
 Keys read_keys(const std::string& path);                   // throws ig::Error naming file and field
 
+// Eight hex digits (CRC-32) of every trajectory's episode id and key indices,
+// in file order: what a policy trains on, so two keys files with the same
+// digest give the same key-state targets whatever their paths, methods'
+// parameters or probabilities. Policies record it (policy train) and tables
+// can tell runs on different key states apart by it (policy table --split-keys).
+std::string key_indices_digest(const Keys& k);
+
 }  // namespace ig

@@ -61,6 +61,7 @@ void check_field_types(const nlohmann::json& m, const std::string& path) {
              return v.is_array() && std::all_of(v.begin(), v.end(), [](const Json& x) { return x.is_number(); });
            },
            "an array of numbers");
+  want(m, "", "keys_digest", is_string, "a string (the key states' digest)");
   want(m, "", "keys_concepts", is_object, "an object (the keys' concept spec: path, names)");
   if (const auto k = m.find("keys_concepts"); k != m.end()) {
     want(*k, "keys_concepts.", "path", is_string, "a string");

@@ -16,6 +16,7 @@
 #include "../policy/policy_test_data.h"
 #include "core/files/json_file.h"
 #include "eval/policy_results.h"
+#include "ground/keys_file.h"
 #include "policy/checkpoint.h"
 #include "core/files/output_lock.h"
 #include "program_run.h"
@@ -97,8 +98,10 @@ TEST_F(PolicyCli, TrainEvalTableEndToEnd) {
       EXPECT_EQ(r.model.keys_concepts, keys.at("concepts").get<std::string>());
       EXPECT_EQ(r.model.concept_names, keys.at("concept_names").get<std::vector<std::string>>());
       EXPECT_FALSE(r.model.concept_names.empty());
+      EXPECT_EQ(r.model.keys_digest, ig::key_indices_digest(ig::read_keys(data.keys)));
     } else {
       EXPECT_TRUE(r.model.keys_concepts.empty() && r.model.concept_names.empty());
+      EXPECT_TRUE(r.model.keys_digest.empty());
     }
     const auto u = run("policy eval --model " + p(m) + " --split unseen --episodes 2 --envs 2 --max-steps 10 --out " +
                        p(m + "_unseen.json"));
@@ -111,6 +114,33 @@ TEST_F(PolicyCli, TrainEvalTableEndToEnd) {
   EXPECT_NE(tab.out.find("Table 1"), std::string::npos) << tab.out;
   EXPECT_NE(tab.out.find("| DT |"), std::string::npos) << tab.out;
   EXPECT_NE(tab.out.find("CoTPC (oracle)"), std::string::npos) << tab.out;
+  // --split-keys names the keys file and its key states' digest in the row.
+  const auto split = run("policy table --split-keys --results " + p("m_seen.json") + " " + p("dt_seen.json"));
+  ASSERT_EQ(split.code, 0) << split.err;
+  EXPECT_NE(split.out.find("| CoTPC (oracle) [" + fs::path(data.keys).filename().string() + " " +
+                           ig::key_indices_digest(ig::read_keys(data.keys)) + "] |"),
+            std::string::npos)
+      << split.out;
+  EXPECT_NE(split.out.find("| DT |"), std::string::npos) << split.out;
+}
+
+// Keys made again at the same path (another seed, another commit) between a
+// kill and the resume would change the targets halfway: refused, naming it.
+TEST_F(PolicyCli, ResumingOnOtherKeyStatesIsRefused) {
+  fs::copy_file(data.keys, p("keys_again.json"));
+  const std::string cmd = train("--keys " + p("keys_again.json") + " --arch cotpc" + tiny + " --out " + p("again"));
+  ASSERT_EQ(run(cmd).code, 0);
+  auto j = ig::read_json(p("keys_again.json"));
+  auto& key = j["trajectories"][0]["keys"][0]["index"];
+  key = key.get<int64_t>() > 0 ? key.get<int64_t>() - 1 : key.get<int64_t>() + 1;
+  ig::write_json_atomic(p("keys_again.json"), j);
+  const auto steps = ig::policy::checkpoint_steps(p("again"));
+  const auto r = run(cmd);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(p("again") + ": keys_digest: this run was trained on other key states"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(ig::policy::checkpoint_steps(p("again")), steps);  // nothing written
 }
 
 // A checkpoint written before `keys_concepts` was recorded (2026-12-18)
@@ -121,7 +151,9 @@ TEST_F(PolicyCli, ACheckpointWrittenBeforeKeysConceptsResumes) {
   fs::remove(p("pre_field/checkpoint_000008.json"));
   auto j = ig::read_json(p("pre_field/checkpoint_000004.json"));
   ASSERT_TRUE(j.contains("keys_concepts"));
+  ASSERT_TRUE(j.contains("keys_digest"));
   j.erase("keys_concepts");
+  j.erase("keys_digest");  // (2026-12-23)
   ig::write_json_atomic(p("pre_field/checkpoint_000004.json"), j);
   ig::write_json_atomic(p("pre_field/latest.json"), j);
   const auto r = run(train("--keys " + data.keys + " --arch cotpc" + tiny + " --out " + p("pre_field")));
@@ -129,6 +161,7 @@ TEST_F(PolicyCli, ACheckpointWrittenBeforeKeysConceptsResumes) {
   EXPECT_NE(r.out.find("resuming at step 4"), std::string::npos) << r.out;
   const auto resumed = ig::read_json(p("pre_field/checkpoint_000008.json"));
   EXPECT_EQ(resumed.at("keys_concepts"), ig::read_json(p("m/checkpoint_000008.json")).at("keys_concepts"));
+  EXPECT_EQ(resumed.at("keys_digest"), ig::read_json(p("m/checkpoint_000008.json")).at("keys_digest"));
 }
 
 TEST_F(PolicyCli, KilledTrainingResumesToTheSameWeights) {
@@ -319,6 +352,7 @@ TEST_F(PolicyCli, EvalBadInputs) {
   // Damaged metadata fields: each named, in one line, not a JSON library's type error.
   const std::vector<std::pair<std::string, nlohmann::json>> damage = {
       {"/keys_concepts", 7},
+      {"/keys_digest", 7},
       {"/keys_concepts/names", nlohmann::json::array({"a", 2})},
       {"/run/seed", "zero"},
       {"/run/keys_method", nullptr},

@@ -181,6 +181,7 @@ TEST(Results, RoundTripThroughTheFile) {
   r.model.num_keys = 2;
   r.model.keys_concepts = "concepts/reference/PickCube.json";
   r.model.concept_names = {"grasped", "at the goal"};
+  r.model.keys_digest = "0a1b2c3d";
   r.episodes[1].first_success_step = 57;
   r.episodes[1].config.reset_kwargs = {{"model_id", "x"}};
   eval::write_results(dir + "/r.json", r);
@@ -191,6 +192,7 @@ TEST(Results, RoundTripThroughTheFile) {
   EXPECT_EQ(back.model.num_keys, 2);
   EXPECT_EQ(back.model.keys_concepts, r.model.keys_concepts);
   EXPECT_EQ(back.model.concept_names, r.model.concept_names);
+  EXPECT_EQ(back.model.keys_digest, "0a1b2c3d");
   EXPECT_DOUBLE_EQ(back.success_rate(), 0.75);
   EXPECT_DOUBLE_EQ(back.subtask_rates().at("grasp"), 1.0);
   expect_same_outcomes(back.episodes, r.episodes);
@@ -202,6 +204,7 @@ TEST(Results, RoundTripThroughTheFile) {
       {"/model/concept_names", nlohmann::json::array({1}), "model.concept_names"},
       {"/model/keys_concepts", 4, "model.keys_concepts"},
       {"/model/train_seed", "zero", "model.train_seed"},
+      {"/model/keys_digest", 7, "model.keys_digest"},
       {"/task", 1, "task"},
       {"/eval/envs", "many", "eval.envs"},
       {"/episodes/1/success", 3, "episodes[1].success"},
@@ -248,7 +251,7 @@ TEST(SuccessTable, MeanAndSpreadOverRunsAtTheirNewestCheckpoint) {
   EXPECT_DOUBLE_EQ(t1.cells[2][5].mean, 25.0);
   EXPECT_EQ(t[1].rows, (std::vector<std::string>{"DT"}));
   EXPECT_EQ(t[2].rows, (std::vector<std::string>{"infoground", "oracle"}));
-  const auto all = eval::success_tables(rs, /*all_checkpoints=*/true);
+  const auto all = eval::success_tables(rs, {/*all_checkpoints=*/true});
   EXPECT_EQ(all[0].cells[1][0].n, 3);
   const auto md = eval::format_markdown(t);
   EXPECT_NE(md.find("| CoTPC (infoground) | 75.0 ± 35.4 (n 2) |"), std::string::npos) << md;
@@ -258,6 +261,48 @@ TEST(SuccessTable, MeanAndSpreadOverRunsAtTheirNewestCheckpoint) {
   EXPECT_NEAR(j[0]["rows"][1]["cells"]["PickCube"]["spread"].get<double>(), std::sqrt(2 * 25.0 * 25.0), 1e-9);
   EXPECT_TRUE(j[0]["rows"][0]["cells"]["PickCube"]["spread"].is_null());  // one run: no spread
   EXPECT_EQ(j[0]["rows"][0]["cells"]["PickCube"]["n"].get<int>(), 1);
+}
+
+TEST(SuccessTable, SplitKeysGivesEachKeysFileItsOwnRow) {
+  // Keys made twice at one path (another machine's run) differ by digest;
+  // results written before digests are told apart by their file's name.
+  auto run = [](const std::string& dir, const std::string& keys_method, const std::string& file,
+                const std::string& digest, int successes) {
+    auto r = results(dir, "cotpc", keys_method, "StackCube", "seen", 200, successes, 4);
+    r.model.keys_file = file;
+    r.model.keys_digest = digest;
+    return r;
+  };
+  const std::vector<eval::PolicyResults> rs = {
+      run("old0", "infoground", "/work/p/keys_infoground.json", "", 1),
+      run("old1", "infoground", "/elsewhere/keys_infoground.json", "", 3),  // same name, no digest: pools
+      run("new0", "infoground", "/work/p/keys_infoground.json", "0000beef", 4),
+      run("new1", "infoground", "other/keys_infoground.json", "0000beef", 2),  // same name and digest: pools
+      run("ksl", "ksl-vlm-only", "/work/p/keys_ksl-vlm-only.json", "12345678", 0),
+      results("dt", "dt", "", "StackCube", "seen", 200, 2, 4)};
+  EXPECT_EQ(eval::keys_file_suffix(rs[2]), " [keys_infoground.json 0000beef]");
+  EXPECT_EQ(eval::keys_file_suffix(rs[0]), " [keys_infoground.json]");
+  EXPECT_EQ(eval::keys_file_suffix(rs[5]), "");  // dt has no keys
+  // By default the keys method alone decides the row.
+  const auto pooled = eval::success_tables(rs);
+  EXPECT_EQ(pooled[0].rows, (std::vector<std::string>{"DT", "CoTPC (infoground)", "CoTPC (ksl-vlm-only)"}));
+  EXPECT_EQ(pooled[0].cells[1][1].n, 4);
+  eval::TableOptions split;
+  split.split_keys = true;
+  const auto t = eval::success_tables(rs, split);
+  // Each method's rows stay in its place in the paper's order.
+  EXPECT_EQ(t[0].rows, (std::vector<std::string>{"DT", "CoTPC (infoground) [keys_infoground.json 0000beef]",
+                                                 "CoTPC (infoground) [keys_infoground.json]",
+                                                 "CoTPC (ksl-vlm-only) [keys_ksl-vlm-only.json 12345678]"}));
+  EXPECT_DOUBLE_EQ(t[0].cells[1][1].mean, 75.0);  // new0, new1
+  EXPECT_EQ(t[0].cells[1][1].n, 2);
+  EXPECT_DOUBLE_EQ(t[0].cells[2][1].mean, 50.0);  // old0, old1
+  EXPECT_EQ(t[2].rows, (std::vector<std::string>{"ksl-vlm-only [keys_ksl-vlm-only.json 12345678]",
+                                                 "infoground [keys_infoground.json 0000beef]",
+                                                 "infoground [keys_infoground.json]"}));
+  EXPECT_EQ(t[3].rows, (std::vector<std::string>{"VLM + KSL-Net, no boost [keys_ksl-vlm-only.json 12345678]",
+                                                 "VLM + KSL-Net + MIB (InfoGround) [keys_infoground.json 0000beef]",
+                                                 "VLM + KSL-Net + MIB (InfoGround) [keys_infoground.json]"}));
 }
 
 TEST(SuccessTable, KeysFromAnotherConceptSpecAreARowOfTheirOwn) {

@@ -45,6 +45,31 @@ TEST(KeysFile, RoundTrip) {
   EXPECT_EQ(ig::read_json(d / "k.json")["version"], ig::Keys::kVersion);
 }
 
+// The digest covers what a policy trains on (episode ids, key indices) and nothing else.
+TEST(KeysFile, KeyIndicesDigest) {
+  const ig::Keys k = sample();
+  const std::string d = ig::key_indices_digest(k);
+  EXPECT_EQ(d.size(), 8u);
+  EXPECT_EQ(d.find_first_not_of("0123456789abcdef"), std::string::npos) << d;
+  auto same = k;
+  same.method = "infoground";
+  same.parameters = {{"seed", 4}};
+  same.demos = "elsewhere.h5";
+  same.trajectories[0].keys[0].probability = 0.9;
+  EXPECT_EQ(ig::key_indices_digest(same), d);
+  auto moved = k;
+  moved.trajectories[1].keys[1].index = 7;
+  EXPECT_NE(ig::key_indices_digest(moved), d);
+  auto renumbered = k;
+  renumbered.trajectories[0].episode_id = 5;
+  EXPECT_NE(ig::key_indices_digest(renumbered), d);
+  // Keys shifted between trajectories ({2,10},{0,6} vs {2},{10,0,6}) do not collide by concatenation.
+  auto regrouped = k;
+  regrouped.trajectories[0].keys = {{2, 0.5}};
+  regrouped.trajectories[1].keys = {{10, 0.25}, {0, 1.0}, {6, 0.0}};
+  EXPECT_NE(ig::key_indices_digest(regrouped), d);
+}
+
 TEST(KeysFile, ValidationNamesTheField) {
   auto bad = sample();
   bad.trajectories[1].keys[0].index = 13;

@@ -115,6 +115,14 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
     if (!diff.empty())
       fail(opt.out_dir, "run." + diff,
            "this directory holds a policy trained with other settings; use another --out or remove it");
+    // Not in `run` (checkpoints written before the field must still resume),
+    // but a keys file made again at the same path must not be trained on
+    // silently: the key-state targets would change halfway through.
+    const std::string saved_digest = meta.value("keys_digest", "");
+    if (!saved_digest.empty() && saved_digest != data.keys_digest)
+      fail(opt.out_dir, "keys_digest",
+           "this run was trained on other key states (" + saved_digest + ") than " + data.keys_path + " now holds (" +
+               data.keys_digest + "); use another --out or the keys it started with");
     point_latest_at(opt.out_dir, saved.back());
     load_checkpoint(opt.out_dir, meta, net, &optimizer);
     restore_rng_state(sampler.rng(), meta.at("sampler_rng").get<std::string>(), opt.out_dir);
@@ -196,6 +204,7 @@ PolicyTrainResult train_policy(const TrainingData& data, const PolicyTrainOption
       // Not in `run`: checkpoints written before the field must still resume.
       if (!data.keys_concept_names.empty())
         meta["keys_concepts"] = {{"path", data.keys_concepts}, {"names", data.keys_concept_names}};
+      if (!data.keys_digest.empty()) meta["keys_digest"] = data.keys_digest;
       save_checkpoint(opt.out_dir, net, &optimizer, meta);
     }
   }

@@ -95,6 +95,7 @@ TrainingData load_training_data(const std::string& demos_path, const std::string
     d.keys_method = keys.method;
     d.keys_concepts = keys.concepts;
     d.keys_concept_names = keys.concept_names;
+    d.keys_digest = key_indices_digest(keys);
     d.num_keys = keys.K();
   }
   const auto& eps = reader.meta().at("episodes");

@@ -39,6 +39,9 @@ struct TrainingData {
   // all-states): tables tell keys from different specs apart by them.
   std::string keys_concepts;
   std::vector<std::string> keys_concept_names;
+  // key_indices_digest of the keys file (empty without one and for
+  // all-states): a resumed run must train on the same key states.
+  std::string keys_digest;
   int64_t demos_in_file = 0;
   int64_t state_dim = 0, action_dim = 0, num_keys = 0;
   int64_t max_obs = 0;  // longest trajectory in obs (T+1), over the chosen demos
