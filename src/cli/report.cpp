@@ -20,6 +20,8 @@ void setup(CLI::App& app) {
   sub->add_option("--scores", a->o.scores, "VLM scores (.h5) the f^c curves come from")->required();
   sub->add_option("--keys", a->o.keys, "one or more keys.json (one method each)");
   sub->add_option("--policy-results", a->o.policy_results, "policy-eval results files (success tables, learning curves)");
+  sub->add_flag("--split-keys", a->o.split_keys,
+                "policy tables and curves: a row / line per keys file trained on (policy table --split-keys)");
   sub->add_option("--trajectories", a->o.trajectories,
                   "demo-file indices whose f^c curves and key frames are shown (default: best, median and worst "
                   "trajectory of the first keys file)")

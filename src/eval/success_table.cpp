@@ -82,6 +82,10 @@ std::string keys_file_suffix(const PolicyResults& r) {
   return s + "]";
 }
 
+std::string method_label(const PolicyResults& r, bool split_keys) {
+  return split_keys ? method_label(r) + keys_file_suffix(r) : method_label(r);
+}
+
 namespace {
 
 // A column: which task and split, and which rate (success or a sub-task).
@@ -192,7 +196,7 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
       return row.empty() || !options.split_keys ? row : row + keys_file_suffix(r);
     };
   };
-  auto by_method = per_keys_file([](const PolicyResults& r) { return method_label(r); });
+  auto by_method = [&options](const PolicyResults& r) { return method_label(r, options.split_keys); };
   auto by_keys = per_keys_file(
       [](const PolicyResults& r) { return r.model.arch == "cotpc" ? keys_label(r) : std::string(); });
   const std::vector<std::string> key_order = {"all-states", "last-state", "manual-rules", "awe", "uvd",

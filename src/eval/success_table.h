@@ -53,6 +53,8 @@ std::string keys_label(const PolicyResults& r);
 std::string method_label(const PolicyResults& r);  // "BC", "DT", "CoTPC (<keys_label>)"
 // " [<keys file name> <digest>]" for a CoTPC run on a keys file, "" otherwise.
 std::string keys_file_suffix(const PolicyResults& r);
+// method_label, with keys_file_suffix when split_keys (TableOptions::split_keys).
+std::string method_label(const PolicyResults& r, bool split_keys);
 // The columns of `t` that hold at least one result, in order (what the
 // markdown and HTML tables show).
 std::vector<size_t> reached_columns(const SuccessTable& t);

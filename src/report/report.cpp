@@ -52,7 +52,7 @@ std::string build_report(const ReportOptions& o) {
   validate_scores_against(scores, o.scores, demos, spec);
   std::vector<eval::PolicyResults> policy;
   for (const auto& f : o.policy_results) policy.push_back(eval::read_results(f));
-  const std::vector<eval::SuccessTable> tables = eval::success_tables(policy);
+  const std::vector<eval::SuccessTable> tables = eval::success_tables(policy, {false, o.split_keys});
 
   std::vector<int64_t> shown = o.trajectories.empty() ? default_trajectories(g) : o.trajectories;
   for (int64_t i : shown)
@@ -72,7 +72,7 @@ std::string build_report(const ReportOptions& o) {
   charts.push_back({{"id", "chart-errors"}, {"spec", error_histogram_chart(g, spec)}});
   charts.push_back({{"id", "chart-curves"}, {"spec", key_curves_chart(g, spec, scores, shown)}});
   charts.push_back({{"id", "chart-paraphrases"}, {"spec", paraphrase_spread_chart(g, spec, scores)}});
-  if (!policy.empty()) charts.push_back({{"id", "chart-learning"}, {"spec", learning_curves_chart(policy)}});
+  if (!policy.empty()) charts.push_back({{"id", "chart-learning"}, {"spec", learning_curves_chart(policy, o.split_keys)}});
 
   std::string methods;
   for (const auto& m : g.methods) methods += (methods.empty() ? "" : ", ") + html_escape(m.label) + " " + code(m.file);

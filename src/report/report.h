@@ -17,6 +17,7 @@ struct ReportOptions {
   std::vector<std::string> policy_results;  // policy-eval results files (optional)
   std::vector<int64_t> trajectories;        // demo-file indices to show; empty = default_trajectories()
   int frame_size = 128;                     // when frames are re-rendered
+  bool split_keys = false;                  // a table row / curve per keys file (eval::TableOptions)
 };
 
 // The page. Every input is read and checked before anything is returned:

@@ -162,10 +162,10 @@ json paraphrase_spread_chart(const GroundingResults& g, const ConceptSpec& spec,
                                                     {{"field", "mae"}, {"title", "MAE"}, {"format", ".2f"}}})}}}}})}};
 }
 
-std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResults>& results) {
+std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResults>& results, bool split_keys) {
   std::vector<CurvePoint> points;
   for (const auto& r : results) {
-    const std::string panel = r.task + " / " + r.split, method = eval::method_label(r);
+    const std::string panel = r.task + " / " + r.split, method = eval::method_label(r, split_keys);
     auto it = std::find_if(points.begin(), points.end(), [&](const CurvePoint& p) {
       return p.panel == panel && p.method == method && p.step == r.model.step;
     });
@@ -177,17 +177,17 @@ std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResu
   return points;
 }
 
-json learning_curves_chart(const std::vector<eval::PolicyResults>& results) {
+json learning_curves_chart(const std::vector<eval::PolicyResults>& results, bool split_keys) {
   json values = json::array();
   std::vector<std::string> panels, methods;
-  for (const auto& p : learning_curve_points(results)) {
+  for (const auto& p : learning_curve_points(results, split_keys)) {
     if (std::find(panels.begin(), panels.end(), p.panel) == panels.end()) panels.push_back(p.panel);
     if (std::find(methods.begin(), methods.end(), p.method) == methods.end()) methods.push_back(p.method);
     values.push_back({{"kind", "mean"}, {"panel", p.panel}, {"method", p.method}, {"step", p.step},
                       {"success", p.success}, {"n", p.n}});
   }
   for (const auto& r : results)
-    values.push_back({{"kind", "run"}, {"panel", r.task + " / " + r.split}, {"method", eval::method_label(r)},
+    values.push_back({{"kind", "run"}, {"panel", r.task + " / " + r.split}, {"method", eval::method_label(r, split_keys)},
                       {"seed", r.model.train_seed}, {"step", r.model.step}, {"success", 100.0 * r.success_rate()}});
   const json x = {{"field", "step"}, {"type", "quantitative"}, {"title", "training step"}};
   const json y = {{"field", "success"}, {"type", "quantitative"}, {"title", "success %"},

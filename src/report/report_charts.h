@@ -39,8 +39,9 @@ nlohmann::json paraphrase_spread_chart(const GroundingResults& g, const ConceptS
 // method (eval::method_label: "BC", "DT", "CoTPC (<keys>)"): at each step
 // the mean over the results there (the train seeds' runs), each run's own
 // point shown faintly. Every evaluated checkpoint counts, not only a run's
-// newest as in the success tables.
-nlohmann::json learning_curves_chart(const std::vector<eval::PolicyResults>& results);
+// newest as in the success tables. split_keys: a line per keys file, as
+// `policy table --split-keys` gives a row per keys file.
+nlohmann::json learning_curves_chart(const std::vector<eval::PolicyResults>& results, bool split_keys = false);
 
 // The learning curves' lines: (task / split, method, step) -> mean success %
 // and the number of results averaged, in first-seen panel and method order.
@@ -50,6 +51,6 @@ struct CurvePoint {
   double success = 0;  // %, 0..100
   int n = 0;
 };
-std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResults>& results);
+std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResults>& results, bool split_keys = false);
 
 }  // namespace ig::report

@@ -104,3 +104,20 @@ TEST(ReportPolicy, LearningCurvesAverageTheRunsAtEachStep) {
   EXPECT_EQ(means, 7);
   EXPECT_EQ(runs, 9);
 }
+
+TEST(ReportPolicy, SplitKeysGivesEachKeysFileItsOwnRowAndLine) {
+  auto results = written_and_read("report_policy_split");
+  for (auto& r : results)
+    if (r.model.dir == "ig_s1") r.model.keys_digest = "0000beef";  // seed 1 trained on keys made again
+  const auto tables = eval::success_tables(results, {false, true});
+  const auto numbers = shown(report::success_tables_html(tables));
+  EXPECT_EQ(numbers.at("p|1|CoTPC (infoground) [keys_infoground.json]|PickCube|mean"), "75.0");  // ig_s0: 15 of 20
+  EXPECT_EQ(numbers.at("p|1|CoTPC (infoground) [keys_infoground.json 0000beef]|PickCube|n"), "1");
+  EXPECT_EQ(numbers.count("p|1|CoTPC (infoground)|PickCube|mean"), 0u);
+  EXPECT_EQ(numbers.at("p|1|BC|PickCube|mean"), "35.0");  // no keys: as before
+  std::map<std::string, report::CurvePoint> at;
+  for (const auto& p : report::learning_curve_points(results, true))
+    at[p.panel + "|" + p.method + "|" + std::to_string(p.step)] = p;
+  EXPECT_DOUBLE_EQ(at.at("PickCube / seen|CoTPC (infoground) [keys_infoground.json]|1000").success, 40.0);  // 8 of 20
+  EXPECT_EQ(at.at("PickCube / seen|CoTPC (infoground) [keys_infoground.json 0000beef]|1000").n, 1);
+}
