@@ -196,7 +196,7 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
       return row.empty() || !options.split_keys ? row : row + keys_file_suffix(r);
     };
   };
-  auto by_method = [&options](const PolicyResults& r) { return method_label(r, options.split_keys); };
+  auto by_method = per_keys_file([](const PolicyResults& r) { return method_label(r); });
   auto by_keys = per_keys_file(
       [](const PolicyResults& r) { return r.model.arch == "cotpc" ? keys_label(r) : std::string(); });
   const std::vector<std::string> key_order = {"all-states", "last-state", "manual-rules", "awe", "uvd",
