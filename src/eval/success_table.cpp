@@ -60,11 +60,9 @@ std::string keys_label(const PolicyResults& r) {
   // spec pools wherever its file lay and two specs never do.
   std::string joined;
   for (const auto& n : m.concept_names) joined += n + '\n';
-  char digest[9];
-  std::snprintf(digest, sizeof digest, "%08x", bytes_crc32(joined));
   const std::string file = m.keys_concepts.empty() ? std::string("concepts")
                                                    : std::filesystem::path(m.keys_concepts).filename().string();
-  return label + ", " + file + " " + digest;
+  return label + ", " + file + " " + bytes_crc32_hex(joined);
 }
 
 std::string method_label(const PolicyResults& r) {

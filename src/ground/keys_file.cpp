@@ -1,7 +1,6 @@
 #include "ground/keys_file.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "core/error.h"
 #include "core/files/file_digest.h"
@@ -114,9 +113,7 @@ std::string key_indices_digest(const Keys& k) {
     for (const auto& key : t.keys) text += std::to_string(key.index) + ',';
     text += '\n';
   }
-  char digest[9];
-  std::snprintf(digest, sizeof digest, "%08x", bytes_crc32(text));
-  return digest;
+  return bytes_crc32_hex(text);
 }
 
 }  // namespace ig

@@ -72,7 +72,8 @@ std::string build_report(const ReportOptions& o) {
   charts.push_back({{"id", "chart-errors"}, {"spec", error_histogram_chart(g, spec)}});
   charts.push_back({{"id", "chart-curves"}, {"spec", key_curves_chart(g, spec, scores, shown)}});
   charts.push_back({{"id", "chart-paraphrases"}, {"spec", paraphrase_spread_chart(g, spec, scores)}});
-  if (!policy.empty()) charts.push_back({{"id", "chart-learning"}, {"spec", learning_curves_chart(policy, o.split_keys)}});
+  if (!policy.empty())
+    charts.push_back({{"id", "chart-learning"}, {"spec", learning_curves_chart(policy, o.split_keys)}});
 
   std::string methods;
   for (const auto& m : g.methods) methods += (methods.empty() ? "" : ", ") + html_escape(m.label) + " " + code(m.file);

@@ -187,7 +187,9 @@ json learning_curves_chart(const std::vector<eval::PolicyResults>& results, bool
                       {"success", p.success}, {"n", p.n}});
   }
   for (const auto& r : results)
-    values.push_back({{"kind", "run"}, {"panel", r.task + " / " + r.split}, {"method", eval::method_label(r, split_keys)},
+    values.push_back({{"kind", "run"},
+                      {"panel", r.task + " / " + r.split},
+                      {"method", eval::method_label(r, split_keys)},
                       {"seed", r.model.train_seed}, {"step", r.model.step}, {"success", 100.0 * r.success_rate()}});
   const json x = {{"field", "step"}, {"type", "quantitative"}, {"title", "training step"}};
   const json y = {{"field", "success"}, {"type", "quantitative"}, {"title", "success %"},

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cstdio>
 #include <fstream>
 #include <vector>
 
@@ -12,6 +13,12 @@ namespace ig {
 uint32_t bytes_crc32(const std::string& bytes) {
   return static_cast<uint32_t>(
       crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
+}
+
+std::string bytes_crc32_hex(const std::string& bytes) {
+  char hex[9];
+  std::snprintf(hex, sizeof hex, "%08x", bytes_crc32(bytes));
+  return hex;
 }
 
 FileDigest file_digest(const std::string& path, const std::string& field) {

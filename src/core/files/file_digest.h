@@ -15,6 +15,8 @@ struct FileDigest {
 
 // zlib's CRC-32 of bytes in memory (a short, stable digest of a text).
 uint32_t bytes_crc32(const std::string& bytes);
+// bytes_crc32 as eight lower-case hex digits, the form labels and metadata show.
+std::string bytes_crc32_hex(const std::string& bytes);
 
 // Throws "PATH: FIELD: cannot be opened".
 FileDigest file_digest(const std::string& path, const std::string& field);
