@@ -5,10 +5,10 @@
 #include <memory>
 
 #include "core/error.h"
-#include "sim/experts/expert_faucet.h"
-#include "sim/experts/expert_peg.h"
+#include "sim/experts/peg_insertion_expert.h"
 #include "sim/experts/pick_cube_expert.h"
 #include "sim/experts/stack_cube_expert.h"
+#include "sim/experts/turn_faucet_expert.h"
 
 namespace ig::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/experts/expert_peg.h"
+#include "sim/experts/peg_insertion_expert.h"
 
 #include <algorithm>
 #include <cmath>

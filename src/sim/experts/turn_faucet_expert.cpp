@@ -1,4 +1,4 @@
-#include "sim/experts/expert_faucet.h"
+#include "sim/experts/turn_faucet_expert.h"
 
 #include <algorithm>
 #include <cmath>
