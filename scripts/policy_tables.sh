@@ -13,6 +13,10 @@
 #        EPISODES (per split; default the split's size in the paper's protocol),
 #        CURVE (models, e.g. "dt cotpc_infoground": every checkpoint of these is
 #        also evaluated on the seen split, for the learning curve),
+#        TRAIN_ARGS (more `policy train` flags for every model, e.g.
+#        "--key-loss-weight 0"; needs NAME_SUFFIX), NAME_SUFFIX (after each
+#        model directory's name, e.g. _klw0: such runs get directories and,
+#        through the overrides their results record, table rows of their own),
 #        JOBS (1: models trained at once, each with nproc/JOBS threads and its
 #        output in OUT/TASK/policy/NAME.log; on 2 cores two such trainings made
 #        1.15x the samples/s of one at the default --threads 2, docs/policy.md)
@@ -28,6 +32,12 @@ sources=${SOURCES:-last-state manual-rules vlm-only ksl-vlm-only infoground orac
 archs=${ARCHS:-bc dt}
 curve=${CURVE:-}
 jobs_max=${JOBS:-1}
+read -r -a train_args <<< "${TRAIN_ARGS:-}"
+suffix=${NAME_SUFFIX:-}
+if [ "${#train_args[@]}" -gt 0 ] && [ -z "$suffix" ]; then
+  echo "policy_tables: TRAIN_ARGS needs NAME_SUFFIX (models trained otherwise must not share the default runs' directories)" >&2
+  exit 1
+fi
 episodes=()
 [ -n "${EPISODES:-}" ] && episodes=(--episodes "$EPISODES")
 thread_args=()
@@ -46,7 +56,7 @@ evaluate() {
     [ -f "$r" ] || "$ig" policy eval --model "$dir" --split "$split" --envs 25 "${episodes[@]}" --out "$r"
   done
   for c in $curve; do
-    [ "${name%_s*}" = "$c" ] || continue
+    [ "${name%_s*}" = "$c$suffix" ] || continue
     # the newest checkpoint is results_seen.json already
     for ck in $(ls "$dir"/checkpoint_*.json | sort | head -n -1); do
       local step
@@ -62,7 +72,7 @@ evaluate() {
 train_and_evaluate() {
   local dir=$1
   shift
-  "$ig" policy train "$@" "${thread_args[@]}" --out "$dir"
+  "$ig" policy train "$@" "${train_args[@]}" "${thread_args[@]}" --out "$dir"
   evaluate "$dir"
 }
 
@@ -122,13 +132,13 @@ for task in $tasks; do
   [ "$task" = TurnFaucet ] && splits="seen unseen zero-shot"
   for seed in $seeds; do
     for arch in $archs; do
-      launch "$d/policy/${arch}_s$seed" \
+      launch "$d/policy/${arch}${suffix}_s$seed" \
         --demos "$demos" --arch "$arch" --schedule "$schedule" --seed "$seed"
     done
     for src in $sources; do
       keys="$d/keys_$src.json"
       [ "$src" = all-states ] && keys=all-states
-      launch "$d/policy/cotpc_${src}_s$seed" \
+      launch "$d/policy/cotpc_${src}${suffix}_s$seed" \
         --demos "$demos" --keys "$keys" --arch cotpc --schedule "$schedule" --seed "$seed"
     done
   done

@@ -14,6 +14,8 @@
 #include "eval/policy_results.h"
 #include "eval/rollout.h"
 #include "policy/checkpoint.h"
+#include "policy/training/policy_trainer.h"
+#include "policy/training/schedule_overrides.h"
 #include "sim/world/splits.h"
 
 namespace {
@@ -83,6 +85,8 @@ void run(const EvalArgs& a) {
   r.model.keys_concepts = spec.value("path", "");
   r.model.concept_names = spec.value("names", std::vector<std::string>{});
   r.model.schedule = run_meta.value("schedule", "");
+  r.model.overrides = ig::policy::schedule_overrides(p.net->config(), r.model.schedule,
+                                                     run_meta.value("num_demos", ig::policy::PolicyTrainOptions{}.num_demos));
   r.model.train_seed = run_meta.value("seed", int64_t{0});
   r.model.step = p.meta.at("step").get<int64_t>();
   r.envs = a.envs;

@@ -46,7 +46,8 @@ nlohmann::json to_json(const PolicyResults& r) {
             {"concept_names", r.model.concept_names},
             {"train_seed", r.model.train_seed},
             {"step", r.model.step},
-            {"schedule", r.model.schedule}}},
+            {"schedule", r.model.schedule},
+            {"overrides", r.model.overrides}}},
           {"eval", {{"episodes", r.episodes.size()}, {"envs", r.envs}, {"max_steps", r.max_steps}, {"seed", r.seed}}},
           {"episodes", eps},
           {"summary",
@@ -80,6 +81,7 @@ PolicyResults results_from_json(const nlohmann::json& j, const std::string& wher
   r.model.concept_names =
       value_as<std::vector<std::string>>(m, "concept_names", where, "model.concept_names", {});
   r.model.schedule = str("schedule", "model.schedule");
+  r.model.overrides = value_as<std::vector<std::string>>(m, "overrides", where, "model.overrides", {});
   r.model.train_seed = value_as<int64_t>(m, "train_seed", where, "model.train_seed", 0);
   r.model.step = require_as<int64_t>(m, "step", where, "model.step");
   const auto& ev = require(j, "eval", where);

@@ -24,6 +24,10 @@ struct ModelInfo {
   // key_indices_digest of the keys trained on (ground/keys_file.h): empty
   // for dt, bc, all-states and in results of models trained before the field.
   std::string keys_digest;
+  // Hyperparameters the run set away from its schedule, "<flag> <value>"
+  // (policy/training/schedule_overrides.h): empty for a run of the schedule
+  // as named, and in results written before the field (2026-12-24).
+  std::vector<std::string> overrides;
 };
 
 struct PolicyResults {

@@ -80,8 +80,14 @@ std::string keys_file_suffix(const PolicyResults& r) {
   return s + "]";
 }
 
+std::string overrides_suffix(const PolicyResults& r) {
+  std::string s;
+  for (const auto& o : r.model.overrides) s += (s.empty() ? " {" : ", ") + o;
+  return s.empty() ? s : s + "}";
+}
+
 std::string method_label(const PolicyResults& r, bool split_keys) {
-  return split_keys ? method_label(r) + keys_file_suffix(r) : method_label(r);
+  return method_label(r) + overrides_suffix(r) + (split_keys ? keys_file_suffix(r) : std::string());
 }
 
 namespace {
@@ -112,13 +118,13 @@ TableCell summarise(const std::vector<double>& v) {
   return c;
 }
 
-// The paper's method order (a method's rows split by keys file, "M [...]",
-// in M's place); methods not named come after, alphabetically.
+// The paper's method order (a method's rows split by overrides or keys file,
+// "M {...}" and "M [...]", in M's place); methods not named come after, alphabetically.
 std::vector<std::string> order_rows(std::set<std::string> present, const std::vector<std::string>& preferred) {
   std::vector<std::string> rows;
   for (const auto& p : preferred)
     for (auto it = present.begin(); it != present.end();)
-      if (*it == p || it->rfind(p + " [", 0) == 0) {
+      if (*it == p || it->rfind(p + " [", 0) == 0 || it->rfind(p + " {", 0) == 0) {
         rows.push_back(*it);
         it = present.erase(it);
       } else {
@@ -187,11 +193,13 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
                                       {"Peg insert", "PegInsertionSide", "unseen", "success"}};
   const std::vector<std::string> method_order = {"BC", "DT", "CoTPC (manual-rules)", "CoTPC (infoground)",
                                                  "CoTPC (oracle)"};
-  // A row label, split by keys file when asked (an empty label: not in the table).
+  // A row label: a run with hyperparameters away from its schedule is a row
+  // of its own, and so is each keys file when asked (an empty label: not in the table).
   const auto per_keys_file = [&options](auto row_of) {
     return [&options, row_of](const PolicyResults& r) {
       const std::string row = row_of(r);
-      return row.empty() || !options.split_keys ? row : row + keys_file_suffix(r);
+      if (row.empty()) return row;
+      return row + overrides_suffix(r) + (options.split_keys ? keys_file_suffix(r) : std::string());
     };
   };
   auto by_method = per_keys_file([](const PolicyResults& r) { return method_label(r); });

@@ -9,7 +9,9 @@
 //   Table 4  CoTPC on VLM grounding without and with the information boost
 //            (vlm-only, ksl-vlm-only, infoground), seen and unseen
 // A method is "BC", "DT" or "CoTPC (<keys method>)", the keys method with
-// ", K n" when the keys were made from a spec other than the bundled one. A run is one
+// ", K n" when the keys were made from a spec other than the bundled one, and
+// " {<flag> <value>, ...}" after it for hyperparameters set away from the
+// run's schedule (overrides_suffix). A run is one
 // (model directory, split); by default its newest evaluated checkpoint
 // counts (TableOptions::all_checkpoints: every evaluated checkpoint does).
 // Spread is the sample standard deviation over runs (0 for one run); n is
@@ -53,7 +55,12 @@ std::string keys_label(const PolicyResults& r);
 std::string method_label(const PolicyResults& r);  // "BC", "DT", "CoTPC (<keys_label>)"
 // " [<keys file name> <digest>]" for a CoTPC run on a keys file, "" otherwise.
 std::string keys_file_suffix(const PolicyResults& r);
-// method_label, with keys_file_suffix when split_keys (TableOptions::split_keys).
+// " {key-loss-weight 0, steps 4000}" for a run with hyperparameters away from
+// its schedule (ModelInfo::overrides), "" otherwise: such a run never pools
+// with the schedule's runs, in any table.
+std::string overrides_suffix(const PolicyResults& r);
+// method_label with overrides_suffix, and keys_file_suffix when split_keys
+// (TableOptions::split_keys).
 std::string method_label(const PolicyResults& r, bool split_keys);
 // The columns of `t` that hold at least one result, in order (what the
 // markdown and HTML tables show).

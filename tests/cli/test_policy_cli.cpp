@@ -92,6 +92,9 @@ TEST_F(PolicyCli, TrainEvalTableEndToEnd) {
     const auto r = ig::eval::read_results(p(m + "_seen.json"));
     EXPECT_EQ(r.episodes.size(), 2u);
     EXPECT_EQ(r.model.step, 8);
+    // The tiny flags are not the demo schedule's: the results say which, as `policy train` spells them.
+    EXPECT_EQ(r.model.overrides, (std::vector<std::string>{"batch 4", "context 20", "embed 32", "heads 4", "layers 1",
+                                                            "steps 8"}));
     // The keys' concept spec travels checkpoint -> results (tables tell specs apart by it).
     if (m == "m") {
       const auto keys = ig::read_json(data.keys);
@@ -112,16 +115,17 @@ TEST_F(PolicyCli, TrainEvalTableEndToEnd) {
                        p("m_unseen.json"));
   ASSERT_EQ(tab.code, 0) << tab.err;
   EXPECT_NE(tab.out.find("Table 1"), std::string::npos) << tab.out;
-  EXPECT_NE(tab.out.find("| DT |"), std::string::npos) << tab.out;
-  EXPECT_NE(tab.out.find("CoTPC (oracle)"), std::string::npos) << tab.out;
+  const std::string tiny_rows = " {batch 4, context 20, embed 32, heads 4, layers 1, steps 8}";
+  EXPECT_NE(tab.out.find("| DT" + tiny_rows + " |"), std::string::npos) << tab.out;
+  EXPECT_NE(tab.out.find("| CoTPC (oracle)" + tiny_rows + " |"), std::string::npos) << tab.out;
   // --split-keys names the keys file and its key states' digest in the row.
   const auto split = run("policy table --split-keys --results " + p("m_seen.json") + " " + p("dt_seen.json"));
   ASSERT_EQ(split.code, 0) << split.err;
-  EXPECT_NE(split.out.find("| CoTPC (oracle) [" + fs::path(data.keys).filename().string() + " " +
+  EXPECT_NE(split.out.find("| CoTPC (oracle)" + tiny_rows + " [" + fs::path(data.keys).filename().string() + " " +
                            ig::key_indices_digest(ig::read_keys(data.keys)) + "] |"),
             std::string::npos)
       << split.out;
-  EXPECT_NE(split.out.find("| DT |"), std::string::npos) << split.out;
+  EXPECT_NE(split.out.find("| DT" + tiny_rows + " |"), std::string::npos) << split.out;
 }
 
 // Keys made again at the same path (another seed, another commit) between a

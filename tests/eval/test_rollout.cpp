@@ -182,6 +182,7 @@ TEST(Results, RoundTripThroughTheFile) {
   r.model.keys_concepts = "concepts/reference/PickCube.json";
   r.model.concept_names = {"grasped", "at the goal"};
   r.model.keys_digest = "0a1b2c3d";
+  r.model.overrides = {"key-loss-weight 0", "steps 4000"};
   r.episodes[1].first_success_step = 57;
   r.episodes[1].config.reset_kwargs = {{"model_id", "x"}};
   eval::write_results(dir + "/r.json", r);
@@ -193,6 +194,7 @@ TEST(Results, RoundTripThroughTheFile) {
   EXPECT_EQ(back.model.keys_concepts, r.model.keys_concepts);
   EXPECT_EQ(back.model.concept_names, r.model.concept_names);
   EXPECT_EQ(back.model.keys_digest, "0a1b2c3d");
+  EXPECT_EQ(back.model.overrides, r.model.overrides);
   EXPECT_DOUBLE_EQ(back.success_rate(), 0.75);
   EXPECT_DOUBLE_EQ(back.subtask_rates().at("grasp"), 1.0);
   expect_same_outcomes(back.episodes, r.episodes);
@@ -205,6 +207,7 @@ TEST(Results, RoundTripThroughTheFile) {
       {"/model/keys_concepts", 4, "model.keys_concepts"},
       {"/model/train_seed", "zero", "model.train_seed"},
       {"/model/keys_digest", 7, "model.keys_digest"},
+      {"/model/overrides", "steps 4000", "model.overrides"},
       {"/task", 1, "task"},
       {"/eval/envs", "many", "eval.envs"},
       {"/episodes/1/success", 3, "episodes[1].success"},
@@ -303,6 +306,39 @@ TEST(SuccessTable, SplitKeysGivesEachKeysFileItsOwnRow) {
   EXPECT_EQ(t[3].rows, (std::vector<std::string>{"VLM + KSL-Net, no boost [keys_ksl-vlm-only.json 12345678]",
                                                  "VLM + KSL-Net + MIB (InfoGround) [keys_infoground.json 0000beef]",
                                                  "VLM + KSL-Net + MIB (InfoGround) [keys_infoground.json]"}));
+}
+
+TEST(SuccessTable, ARunWithHyperparametersAwayFromItsScheduleIsARowOfItsOwn) {
+  // A key-state-loss ablation on the same keys is another experiment, not another seed.
+  auto run = [](const std::string& dir, std::vector<std::string> overrides, int successes) {
+    auto r = results(dir, "cotpc", "manual-rules", "StackCube", "seen", 200, successes, 4);
+    r.model.keys_file = "/p/keys_manual-rules.json";
+    r.model.keys_digest = "0000beef";
+    r.model.overrides = std::move(overrides);
+    return r;
+  };
+  const std::vector<eval::PolicyResults> rs = {run("on0", {}, 4), run("on1", {}, 2),
+                                               run("off0", {"key-loss-weight 0"}, 1),
+                                               run("short", {"key-loss-weight 0", "steps 4000"}, 0),
+                                               results("dt", "dt", "", "StackCube", "seen", 200, 3, 4)};
+  EXPECT_EQ(eval::overrides_suffix(rs[0]), "");
+  EXPECT_EQ(eval::overrides_suffix(rs[3]), " {key-loss-weight 0, steps 4000}");
+  const auto t = eval::success_tables(rs);
+  // A method's variants follow it, in byte order.
+  EXPECT_EQ(t[0].rows, (std::vector<std::string>{"DT", "CoTPC (manual-rules)",
+                                                 "CoTPC (manual-rules) {key-loss-weight 0, steps 4000}",
+                                                 "CoTPC (manual-rules) {key-loss-weight 0}"}));
+  EXPECT_DOUBLE_EQ(t[0].cells[1][1].mean, 75.0);  // on0, on1 only
+  EXPECT_EQ(t[0].cells[1][1].n, 2);
+  EXPECT_DOUBLE_EQ(t[0].cells[2][1].mean, 0.0);
+  EXPECT_DOUBLE_EQ(t[0].cells[3][1].mean, 25.0);
+  EXPECT_EQ(t[0].cells[3][1].n, 1);
+  EXPECT_EQ(t[2].rows, (std::vector<std::string>{"manual-rules", "manual-rules {key-loss-weight 0, steps 4000}",
+                                                 "manual-rules {key-loss-weight 0}"}));
+  EXPECT_EQ(eval::method_label(rs[2], true), "CoTPC (manual-rules) {key-loss-weight 0} [keys_manual-rules.json 0000beef]");
+  eval::TableOptions split;
+  split.split_keys = true;
+  EXPECT_EQ(eval::success_tables(rs, split)[0].rows[3], eval::method_label(rs[2], true));
 }
 
 TEST(SuccessTable, KeysFromAnotherConceptSpecAreARowOfTheirOwn) {

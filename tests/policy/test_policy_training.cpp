@@ -16,6 +16,7 @@
 #include "policy/checkpoint.h"
 #include "policy/training/data_parallel.h"
 #include "policy/training/policy_trainer.h"
+#include "policy/training/schedule_overrides.h"
 #include "policy/training/training_data.h"
 #include "policy/training/training_schedule.h"
 #include "policy_test_data.h"
@@ -94,6 +95,36 @@ TEST(TrainingSchedule, LearningRateIsTheReferences) {
   EXPECT_EQ(training_schedule("reference").batch, 256);
   EXPECT_EQ(training_schedule("cpu-long").steps, 2 * training_schedule("cpu").steps);
   EXPECT_EQ(training_schedule("cpu-long").batch, training_schedule("cpu").batch);
+}
+
+TEST(ScheduleOverrides, NameWhatARunSetAwayFromItsSchedule) {
+  PolicyConfig c;
+  c.arch = "cotpc";
+  c.state_dim = 43;  // data dimensions are not choices
+  c.num_keys = 2;
+  c.max_timestep = 141;
+  const auto& cpu = training_schedule("cpu");
+  c.steps = cpu.steps;
+  c.batch = cpu.batch;
+  c.warmup_steps = cpu.warmup;
+  EXPECT_TRUE(schedule_overrides(c, "cpu", 500).empty());
+  c.key_loss_weight = 0;
+  c.lr = 2.5e-4;
+  c.warmup_steps = 100;
+  EXPECT_EQ(schedule_overrides(c, "cpu", 500),
+            (std::vector<std::string>{"key-loss-weight 0", "lr 0.00025", "warmup 100"}));
+  EXPECT_EQ(schedule_overrides(c, "cpu", 200).back(), "num-demos 200");
+  // Checkpoints from before schedules were recorded: steps, batch and warm-up are not compared.
+  EXPECT_EQ(schedule_overrides(c, "", 500), (std::vector<std::string>{"key-loss-weight 0", "lr 0.00025"}));
+  // Fields an arch does not use never count: DT has no key-state loss, a transformer no BC widths.
+  c.arch = "dt";
+  c.num_keys = 0;
+  c.bc_hidden = {512, 512};
+  EXPECT_EQ(schedule_overrides(c, "cpu", 500), (std::vector<std::string>{"lr 0.00025", "warmup 100"}));
+  c.arch = "bc";
+  c.embed = 64;
+  EXPECT_EQ(schedule_overrides(c, "cpu", 500),
+            (std::vector<std::string>{"bc-hidden 512,512", "lr 0.00025", "warmup 100"}));
 }
 
 TEST(ChooseDemos, SeededPermutationAndBalance) {
