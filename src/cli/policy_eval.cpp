@@ -96,6 +96,7 @@ void run(const EvalArgs& a) {
   ro.envs = a.envs;
   ro.max_steps = a.max_steps;
   ro.threads = ig::num_threads();
+  r.threads = ro.threads;
   // A killed run of this same job left its finished batches: continue after
   // them (eval/eval_resume.h).
   const nlohmann::json job = {{"checkpoint", p.meta}, {"split", a.split},  {"episodes", configs.size()},

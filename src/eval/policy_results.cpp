@@ -48,7 +48,8 @@ nlohmann::json to_json(const PolicyResults& r) {
             {"step", r.model.step},
             {"schedule", r.model.schedule},
             {"overrides", r.model.overrides}}},
-          {"eval", {{"episodes", r.episodes.size()}, {"envs", r.envs}, {"max_steps", r.max_steps}, {"seed", r.seed}}},
+          {"eval", {{"episodes", r.episodes.size()}, {"envs", r.envs}, {"max_steps", r.max_steps}, {"seed", r.seed},
+                    {"threads", r.threads}}},
           {"episodes", eps},
           {"summary",
            {{"episodes", r.episodes.size()},
@@ -88,6 +89,7 @@ PolicyResults results_from_json(const nlohmann::json& j, const std::string& wher
   if (!ev.is_object()) fail(where, "eval", "must be an object (the evaluation's settings)");
   r.envs = value_as<int64_t>(ev, "envs", where, "eval.envs", 0);
   r.max_steps = value_as<int64_t>(ev, "max_steps", where, "eval.max_steps", 0);
+  r.threads = value_as<int64_t>(ev, "threads", where, "eval.threads", 0);
   r.seed = value_as<uint64_t>(ev, "seed", where, "eval.seed", 0);
   const auto& eps = require(j, "episodes", where);
   if (!eps.is_array() || eps.empty()) fail(where, "episodes", "must be a non-empty array");

@@ -35,6 +35,10 @@ struct PolicyResults {
   ModelInfo model;
   int64_t envs = 0, max_steps = 0;
   uint64_t seed = 0;
+  // LibTorch threads of the rollouts' forwards: another count sums floats in
+  // another order, so an episode near a decision can end otherwise (0: not
+  // recorded, results written before 2026-12-24).
+  int64_t threads = 0;
   std::vector<EpisodeOutcome> episodes;
   RolloutTiming timing;  // not part of the outcome: differs between runs
 

@@ -92,6 +92,7 @@ TEST_F(PolicyCli, TrainEvalTableEndToEnd) {
     const auto r = ig::eval::read_results(p(m + "_seen.json"));
     EXPECT_EQ(r.episodes.size(), 2u);
     EXPECT_EQ(r.model.step, 8);
+    EXPECT_EQ(r.threads, 1);  // the rollouts' thread count: outcomes depend on it
     // The tiny flags are not the demo schedule's: the results say which, as `policy train` spells them.
     EXPECT_EQ(r.model.overrides, (std::vector<std::string>{"batch 4", "context 20", "embed 32", "heads 4", "layers 1",
                                                             "steps 8"}));

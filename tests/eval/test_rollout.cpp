@@ -183,6 +183,7 @@ TEST(Results, RoundTripThroughTheFile) {
   r.model.concept_names = {"grasped", "at the goal"};
   r.model.keys_digest = "0a1b2c3d";
   r.model.overrides = {"key-loss-weight 0", "steps 4000"};
+  r.threads = 2;
   r.episodes[1].first_success_step = 57;
   r.episodes[1].config.reset_kwargs = {{"model_id", "x"}};
   eval::write_results(dir + "/r.json", r);
@@ -195,6 +196,7 @@ TEST(Results, RoundTripThroughTheFile) {
   EXPECT_EQ(back.model.concept_names, r.model.concept_names);
   EXPECT_EQ(back.model.keys_digest, "0a1b2c3d");
   EXPECT_EQ(back.model.overrides, r.model.overrides);
+  EXPECT_EQ(back.threads, 2);
   EXPECT_DOUBLE_EQ(back.success_rate(), 0.75);
   EXPECT_DOUBLE_EQ(back.subtask_rates().at("grasp"), 1.0);
   expect_same_outcomes(back.episodes, r.episodes);
@@ -210,6 +212,7 @@ TEST(Results, RoundTripThroughTheFile) {
       {"/model/overrides", "steps 4000", "model.overrides"},
       {"/task", 1, "task"},
       {"/eval/envs", "many", "eval.envs"},
+      {"/eval/threads", "two", "eval.threads"},
       {"/episodes/1/success", 3, "episodes[1].success"},
       {"/episodes/2/subtasks", nlohmann::json::array({"grasp"}), "episodes[2].subtasks"},
       {"/summary/seconds", "long", "summary.seconds"},
