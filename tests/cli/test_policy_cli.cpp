@@ -67,6 +67,20 @@ class PolicyCli : public ::testing::Test {
 
 }  // namespace
 
+TEST_F(PolicyCli, ProbeReadsTheDemosAndKeysTheModelTrainedOn) {
+  const auto r = run("policy probe --windows 4 --model " + p("m"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("policy probe: cotpc on PickCube, step 8, 4 windows"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("causal / training"), std::string::npos) << r.out;
+  const auto j = run("policy probe --json --windows 4 --model " + p("m"));
+  ASSERT_EQ(j.code, 0) << j.err;
+  const auto probe = nlohmann::json::parse(j.out);
+  EXPECT_EQ(probe.at("windows").get<int>(), 4);
+  EXPECT_GT(probe.at("causal").get<double>(), 0);
+  expect_error("policy probe --windows 0 --model " + p("m"), "--windows", p("none"));
+  expect_error("policy probe --model " + p("missing"), p("missing"), p("none"));
+}
+
 TEST_F(PolicyCli, OracleKeysAreTheGroundTruth) {
   const auto r = run("ground --method oracle --demos " + data.demos + " --concepts " + data.concepts + " --out " +
                      p("oracle.json"));

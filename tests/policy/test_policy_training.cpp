@@ -14,6 +14,7 @@
 #include "data/demo_file.h"
 #include "nn/compute_threads.h"
 #include "policy/checkpoint.h"
+#include "policy/training/cutoff_probe.h"
 #include "policy/training/data_parallel.h"
 #include "policy/training/policy_trainer.h"
 #include "policy/training/schedule_overrides.h"
@@ -191,6 +192,48 @@ TEST_F(PolicyTraining, AllStatesMakesEveryStateAKeyState) {
   WindowSampler sampler(d, c.context, 0);
   const auto [first, last] = first_and_last_loss(net, *opt, net.sample(sampler), 60);
   EXPECT_LT(last, 0.5 * first) << first << " -> " << last;
+}
+
+TEST_F(PolicyTraining, CutoffProbeSeesLaterStepsOnlyThroughKeyStateTokens) {
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  constexpr int64_t kWindows = 12;
+  for (const std::string arch : {"dt", "cotpc"}) {
+    PolicyConfig c = complete_config(small(arch), d);
+    torch::manual_seed(1);
+    PolicyNetwork net(c);
+    {  // away from the initialisation (key-state tokens and position tables start at exactly 0)
+      torch::NoGradGuard g;
+      for (auto& p : net.module().parameters()) p.normal_(0, 0.3);
+    }
+    const auto r = probe_key_cutoff(net, d, kWindows, 0);
+    EXPECT_EQ(r.windows, kWindows);
+    EXPECT_GT(r.steps, kWindows);
+    if (arch == "dt") {  // no key-state tokens: nothing after the step is seen, whatever the cut-off
+      EXPECT_NEAR(r.whole_window, r.causal, 1e-5 * r.causal);
+      EXPECT_NEAR(r.training_cutoffs, r.causal, 1e-5 * r.causal);
+      continue;
+    }
+    // (10x the tolerance the equalities here allow float rounding)
+    EXPECT_GT(std::abs(r.whole_window - r.causal), 1e-4 * r.causal) << "later steps must reach the action";
+    // The causal figure by another route: the training form on the whole
+    // window with the cut-off at the step's own state (r = 2t), read at t.
+    torch::NoGradGuard g;
+    WindowSampler sampler(d, c.context, 0);
+    const auto w = sampler.windows(kWindows);
+    const int64_t L = w.states.size(1);
+    double sum = 0, n = 0;
+    for (int64_t t = 0; t < L; ++t) {
+      const auto out = net.transformer()->forward(w.states, w.actions, w.timesteps,
+                                                  torch::full({kWindows}, 2 * t, torch::kLong));
+      const auto valid = (w.lengths > t).to(torch::kFloat);
+      sum += ((out.actions.select(1, t) - w.actions.select(1, t)).pow(2).mean(-1) * valid).sum().item<double>();
+      n += valid.sum().item<double>();
+    }
+    EXPECT_EQ(static_cast<int64_t>(n), r.steps);
+    EXPECT_NEAR(sum / n, r.causal, 1e-5 * r.causal);
+  }
+  PolicyNetwork bc(complete_config(small("bc"), d));
+  EXPECT_THROW(probe_key_cutoff(bc, d, 4, 0), ig::Error);
 }
 
 TEST_F(PolicyTraining, KeysForOtherDemosAreAnError) {
