@@ -87,6 +87,9 @@ void setup(CLI::App& app) {
   sub->add_option("--weight-decay", c.weight_decay, "AdamW weight decay (Linear weights only)")->capture_default_str();
   sub->add_option("--lr-floor", c.lr_floor, "cosine schedule floor, share of --lr")->capture_default_str();
   sub->add_option("--key-loss-weight", c.key_loss_weight, "weight of the key-state loss (cotpc)")->capture_default_str();
+  sub->add_flag("--causal-action-loss", c.causal_action_loss,
+                "cotpc, not the reference: the action loss only at steps the key-state cut-off has reached, so no "
+                "target reads later steps through the key-state tokens (docs/policy.md, policy probe)");
   sub->add_option("--dropout", c.dropout, "dropout (embedding, attention, residual)")->capture_default_str();
   sub->add_option("--context", c.context, "window length in steps")->capture_default_str();
   sub->add_option("--embed", c.embed, "token width")->capture_default_str();

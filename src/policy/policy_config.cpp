@@ -33,34 +33,37 @@ void validate(const PolicyConfig& c) {
   if (c.steps < 1) fail("--steps", "must be >= 1");
   if (c.batch < 1) fail("--batch", "must be >= 1");
   if (c.key_loss_weight < 0) fail("--key-loss-weight", "must be >= 0");
+  if (c.causal_action_loss && !c.uses_keys()) fail("--causal-action-loss", "only cotpc has key-state tokens");
   for (int64_t h : c.bc_hidden)
     if (h < 1) fail("--bc-hidden", "every hidden width must be >= 1");
 }
 
 nlohmann::json to_json(const PolicyConfig& c) {
-  return {{"arch", c.arch},
-          {"state_dim", c.state_dim},
-          {"action_dim", c.action_dim},
-          {"num_keys", c.num_keys},
-          {"max_timestep", c.max_timestep},
-          {"context", c.context},
-          {"embed", c.embed},
-          {"layers", c.layers},
-          {"heads", c.heads},
-          {"encoder_hidden", c.encoder_hidden},
-          {"key_decoder_hidden", c.key_decoder_hidden},
-          {"key_state_layer", c.key_state_layer},
-          {"dropout", c.dropout},
-          {"bc_hidden", c.bc_hidden},
-          {"key_loss_weight", c.key_loss_weight},
-          {"lr", c.lr},
-          {"beta1", c.beta1},
-          {"beta2", c.beta2},
-          {"weight_decay", c.weight_decay},
-          {"warmup_steps", c.warmup_steps},
-          {"lr_floor", c.lr_floor},
-          {"steps", c.steps},
-          {"batch", c.batch}};
+  nlohmann::json j = {{"arch", c.arch},
+                      {"state_dim", c.state_dim},
+                      {"action_dim", c.action_dim},
+                      {"num_keys", c.num_keys},
+                      {"max_timestep", c.max_timestep},
+                      {"context", c.context},
+                      {"embed", c.embed},
+                      {"layers", c.layers},
+                      {"heads", c.heads},
+                      {"encoder_hidden", c.encoder_hidden},
+                      {"key_decoder_hidden", c.key_decoder_hidden},
+                      {"key_state_layer", c.key_state_layer},
+                      {"dropout", c.dropout},
+                      {"bc_hidden", c.bc_hidden},
+                      {"key_loss_weight", c.key_loss_weight},
+                      {"lr", c.lr},
+                      {"beta1", c.beta1},
+                      {"beta2", c.beta2},
+                      {"weight_decay", c.weight_decay},
+                      {"warmup_steps", c.warmup_steps},
+                      {"lr_floor", c.lr_floor},
+                      {"steps", c.steps},
+                      {"batch", c.batch}};
+  if (c.causal_action_loss) j["causal_action_loss"] = true;
+  return j;
 }
 
 PolicyConfig policy_config_from_json(const nlohmann::json& j, const std::string& where) {
@@ -96,6 +99,7 @@ PolicyConfig policy_config_from_json(const nlohmann::json& j, const std::string&
   get("lr_floor", c.lr_floor);
   get("steps", c.steps);
   get("batch", c.batch);
+  if (j.contains("causal_action_loss")) get("causal_action_loss", c.causal_action_loss);  // absent: the reference's loss
   try {
     validate(c);
   } catch (const Error& e) {

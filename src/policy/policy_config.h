@@ -36,6 +36,13 @@ struct PolicyConfig {
   std::vector<int64_t> bc_hidden = {256, 256, 256};
   // Loss and optimiser.
   double key_loss_weight = 0.1;
+  // cotpc: the action loss only at steps the window's key-state cut-off has
+  // passed (t >= r / 2), so no training target reads, through the key-state
+  // tokens, steps after its own, which a rollout never has (policy probe,
+  // docs/policy.md). false: the reference's loss at every step. Stored only
+  // when set, so the configs (and run identities) of reference-loss runs are
+  // those written before the option.
+  bool causal_action_loss = false;
   double lr = 5e-4;
   double beta1 = 0.9, beta2 = 0.95;
   double weight_decay = 0.0;  // Linear weights only

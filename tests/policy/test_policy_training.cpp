@@ -115,6 +115,10 @@ TEST(ScheduleOverrides, NameWhatARunSetAwayFromItsSchedule) {
   EXPECT_EQ(schedule_overrides(c, "cpu", 500),
             (std::vector<std::string>{"key-loss-weight 0", "lr 0.00025", "warmup 100"}));
   EXPECT_EQ(schedule_overrides(c, "cpu", 200).back(), "num-demos 200");
+  c.causal_action_loss = true;  // a field the defaults do not even write
+  EXPECT_EQ(schedule_overrides(c, "cpu", 500),
+            (std::vector<std::string>{"causal-action-loss true", "key-loss-weight 0", "lr 0.00025", "warmup 100"}));
+  c.causal_action_loss = false;
   // Checkpoints from before schedules were recorded: steps, batch and warm-up are not compared.
   EXPECT_EQ(schedule_overrides(c, "", 500), (std::vector<std::string>{"key-loss-weight 0", "lr 0.00025"}));
   // Fields an arch does not use never count: DT has no key-state loss, a transformer no BC widths.
@@ -234,6 +238,58 @@ TEST_F(PolicyTraining, CutoffProbeSeesLaterStepsOnlyThroughKeyStateTokens) {
   }
   PolicyNetwork bc(complete_config(small("bc"), d));
   EXPECT_THROW(probe_key_cutoff(bc, d, 4, 0), ig::Error);
+}
+
+TEST(PolicyConfigJson, CausalActionLossIsStoredOnlyWhenSet) {
+  PolicyConfig c;
+  c.state_dim = 4;
+  c.num_keys = 2;
+  c.max_timestep = 10;
+  // Reference-loss configs are byte for byte those written before the option (run identities, resumes).
+  EXPECT_FALSE(to_json(c).contains("causal_action_loss"));
+  EXPECT_FALSE(policy_config_from_json(to_json(c), "x.json").causal_action_loss);
+  c.causal_action_loss = true;
+  EXPECT_TRUE(to_json(c).at("causal_action_loss").get<bool>());
+  EXPECT_TRUE(policy_config_from_json(to_json(c), "x.json").causal_action_loss);
+  auto bad = to_json(c);
+  bad["causal_action_loss"] = "yes";
+  EXPECT_THROW(policy_config_from_json(bad, "x.json"), ig::Error);
+  c.arch = "dt";
+  c.num_keys = 0;
+  EXPECT_THROW(validate(c), ig::Error);  // only cotpc has key-state tokens
+}
+
+TEST_F(PolicyTraining, CausalActionLossTrainsOnlyStepsTheCutOffHasReached) {
+  const auto d = load_training_data(data.demos, data.keys, 500, 0);
+  PolicyConfig c = complete_config(small("cotpc"), d);
+  torch::manual_seed(2);
+  PolicyNetwork reference(c);
+  c.causal_action_loss = true;
+  torch::manual_seed(2);  // the same initial weights
+  PolicyNetwork causal(c);
+  WindowSampler sampler(d, c.context, 0);
+  auto b = sampler.windows(6);
+  torch::NoGradGuard g;
+  const auto action_loss = [&](PolicyNetwork& net, const WindowBatch& w) { return net.loss(w).action.item<double>(); };
+  // r = 0: every step is kept with weight 1, the reference's loss.
+  b.key_cutoff.fill_(0);
+  EXPECT_NEAR(action_loss(causal, b), action_loss(reference, b), 1e-7);
+  // r = 6 (state slot of t = 3): only steps t >= 3 count, each window's
+  // weighted by its valid steps / its kept steps (computed here from the
+  // forward's per-step errors, by hand).
+  b.key_cutoff.fill_(6);
+  const auto out = causal.transformer()->forward(b.states, b.actions, b.timesteps, b.key_cutoff);
+  const auto per_step = (out.actions - b.actions).pow(2).mean(-1);
+  const int64_t B = b.states.size(0), L = b.states.size(1);
+  double expected = 0;
+  for (int64_t w = 0; w < B; ++w) {
+    const int64_t n = b.lengths[w].item<int64_t>(), kept = std::max<int64_t>(0, n - 3);
+    for (int64_t t = 3; t < n; ++t)
+      expected += per_step[w][t].item<double>() * static_cast<double>(n) / static_cast<double>(kept);
+  }
+  expected /= static_cast<double>(B * L);
+  EXPECT_NEAR(action_loss(causal, b), expected, 1e-6 * expected);
+  EXPECT_GT(std::abs(action_loss(reference, b) - expected), 1e-4 * expected);  // the reference counts t < 3 too
 }
 
 TEST_F(PolicyTraining, KeysForOtherDemosAreAnError) {

@@ -39,7 +39,18 @@ PolicyLosses PolicyNetwork::loss(const WindowBatch& b, int64_t batch_total) {
   }
   const auto out = cotpc_->forward(b.states, b.actions, b.timesteps, b.key_cutoff);
   const int64_t L = b.states.size(1);
-  const auto mask = (torch::arange(L, torch::kLong).unsqueeze(0) < b.lengths.unsqueeze(1)).to(torch::kFloat);
+  const auto step = torch::arange(L, torch::kLong).unsqueeze(0);
+  auto mask = (step < b.lengths.unsqueeze(1)).to(torch::kFloat);
+  if (cfg_.causal_action_loss) {
+    // Only the steps whose state slot 2t the cut-off r has reached: their
+    // key-state tokens saw nothing after them. Each window's kept steps
+    // carry its whole weight (its valid steps / its kept steps), so the
+    // action loss keeps the reference's scale against the key-state loss; a
+    // window with none kept adds nothing.
+    const auto kept = mask * (2 * step >= b.key_cutoff.unsqueeze(1)).to(torch::kFloat);
+    const auto weight = mask.sum(1, true) / kept.sum(1, true).clamp_min(1.0);
+    mask = kept * weight;
+  }
   const auto per_step = (out.actions - b.actions).pow(2).mean(-1);  // [B, L]
   l.action = (per_step * mask).sum() / (B * static_cast<double>(L));
   l.total = l.action;

@@ -9,6 +9,9 @@
 // longest window (padding counts in the denominator; the reference's
 // get_loss -- policy.md's "B x 60" is the case of windows of full length); CoTPC adds key_loss_weight x MSE of the
 // predicted key states over B x K x S. BC: action MSE over B x A.
+// PolicyConfig::causal_action_loss (cotpc, not the reference): the action
+// MSE only at steps t >= r / 2, r the window's key-state cut-off, each
+// window's kept steps weighted by its valid steps / its kept steps.
 #include <torch/torch.h>
 
 #include "policy/model/bc_model.h"

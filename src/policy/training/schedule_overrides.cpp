@@ -37,7 +37,8 @@ bool used_by(const std::string& field, const PolicyConfig& c) {
   static const std::vector<std::string> data = {"arch", "state_dim", "action_dim", "num_keys", "max_timestep"};
   static const std::vector<std::string> transformer = {"context", "embed", "layers", "heads", "encoder_hidden",
                                                        "dropout"};
-  static const std::vector<std::string> keys = {"key_loss_weight", "key_decoder_hidden", "key_state_layer"};
+  static const std::vector<std::string> keys = {"key_loss_weight", "key_decoder_hidden", "key_state_layer",
+                                                "causal_action_loss"};
   const auto in = [&field](const std::vector<std::string>& names) {
     return std::find(names.begin(), names.end(), field) != names.end();
   };
@@ -69,7 +70,8 @@ std::vector<std::string> schedule_overrides(const PolicyConfig& config, const st
     if (!used_by(it.key(), config)) continue;
     const bool from_schedule = it.key() == "steps" || it.key() == "batch" || it.key() == "warmup_steps";
     if (from_schedule && !named) continue;
-    if (*it != want.at(it.key())) out.push_back(flag_of(it.key()) + " " + flag_value(*it));
+    // A field the defaults do not write (causal_action_loss: stored only when set) differs by being there.
+    if (!want.contains(it.key()) || *it != want.at(it.key())) out.push_back(flag_of(it.key()) + " " + flag_value(*it));
   }
   if (num_demos != PolicyTrainOptions{}.num_demos) out.push_back("num-demos " + std::to_string(num_demos));
   return out;
