@@ -86,9 +86,16 @@ std::string overrides_suffix(const PolicyResults& r) {
   return s.empty() ? s : s + "}";
 }
 
-std::string method_label(const PolicyResults& r, bool split_keys) {
-  return method_label(r) + overrides_suffix(r) + (split_keys ? keys_file_suffix(r) : std::string());
+namespace {
+
+// What follows any row label of a run: its overrides, then (split_keys) its keys file.
+std::string row_suffix(const PolicyResults& r, bool split_keys) {
+  return overrides_suffix(r) + (split_keys ? keys_file_suffix(r) : std::string());
 }
+
+}  // namespace
+
+std::string method_label(const PolicyResults& r, bool split_keys) { return method_label(r) + row_suffix(r, split_keys); }
 
 namespace {
 
@@ -198,8 +205,7 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
   const auto per_keys_file = [&options](auto row_of) {
     return [&options, row_of](const PolicyResults& r) {
       const std::string row = row_of(r);
-      if (row.empty()) return row;
-      return row + overrides_suffix(r) + (options.split_keys ? keys_file_suffix(r) : std::string());
+      return row.empty() ? row : row + row_suffix(r, options.split_keys);
     };
   };
   auto by_method = per_keys_file([](const PolicyResults& r) { return method_label(r); });
