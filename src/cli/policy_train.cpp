@@ -90,6 +90,9 @@ void setup(CLI::App& app) {
   sub->add_flag("--causal-action-loss", c.causal_action_loss,
                 "cotpc, not the reference: the action loss only at steps the key-state cut-off has reached, so no "
                 "target reads later steps through the key-state tokens (docs/policy.md, policy probe)");
+  sub->add_flag("--key-gate", c.key_gate,
+                "cotpc, not the reference: s/a tokens before the key-state cut-off do not see the key-state tokens, "
+                "so no token reads later steps through them and every step keeps its action loss (docs/policy.md)");
   sub->add_option("--dropout", c.dropout, "dropout (embedding, attention, residual)")->capture_default_str();
   sub->add_option("--context", c.context, "window length in steps")->capture_default_str();
   sub->add_option("--embed", c.embed, "token width")->capture_default_str();

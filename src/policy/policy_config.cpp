@@ -34,6 +34,8 @@ void validate(const PolicyConfig& c) {
   if (c.batch < 1) fail("--batch", "must be >= 1");
   if (c.key_loss_weight < 0) fail("--key-loss-weight", "must be >= 0");
   if (c.causal_action_loss && !c.uses_keys()) fail("--causal-action-loss", "only cotpc has key-state tokens");
+  if (c.key_gate && !c.uses_keys()) fail("--key-gate", "only cotpc has key-state tokens");
+  if (c.key_gate && c.causal_action_loss) fail("--key-gate", "choose one of --key-gate and --causal-action-loss");
   for (int64_t h : c.bc_hidden)
     if (h < 1) fail("--bc-hidden", "every hidden width must be >= 1");
 }
@@ -63,6 +65,7 @@ nlohmann::json to_json(const PolicyConfig& c) {
                       {"steps", c.steps},
                       {"batch", c.batch}};
   if (c.causal_action_loss) j["causal_action_loss"] = true;
+  if (c.key_gate) j["key_gate"] = true;
   return j;
 }
 
@@ -100,6 +103,7 @@ PolicyConfig policy_config_from_json(const nlohmann::json& j, const std::string&
   get("steps", c.steps);
   get("batch", c.batch);
   if (j.contains("causal_action_loss")) get("causal_action_loss", c.causal_action_loss);  // absent: the reference's loss
+  if (j.contains("key_gate")) get("key_gate", c.key_gate);  // absent: the reference's masks
   try {
     validate(c);
   } catch (const Error& e) {

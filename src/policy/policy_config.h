@@ -43,6 +43,14 @@ struct PolicyConfig {
   // when set, so the configs (and run identities) of reference-loss runs are
   // those written before the option.
   bool causal_action_loss = false;
+  // cotpc: s/a tokens before the window's key-state cut-off (slots j < r) do
+  // not see the key-state tokens, so no token reads, through them, a step
+  // after its own; every step keeps its action loss (those before the
+  // cut-off train as DT does) and a rollout acts at the cut-off itself (the
+  // current state; the slots before it see no key-state tokens, as in
+  // training). false: the reference's masks. Stored only when set, like
+  // causal_action_loss; the two are exclusive.
+  bool key_gate = false;
   double lr = 5e-4;
   double beta1 = 0.9, beta2 = 0.95;
   double weight_decay = 0.0;  // Linear weights only

@@ -183,6 +183,46 @@ TEST(Cotpc, MasksHideWhatTheReferenceHides) {
   EXPECT_TRUE(torch::equal(m->forward(s, a2, t, r).actions, base.actions));
 }
 
+TEST(Cotpc, KeyGateLetsNoActionReadALaterStep) {
+  torch::manual_seed(3);
+  PolicyConfig c = fixture_config();
+  const int64_t L = c.context;
+  const auto s = torch::randn({1, L, c.state_dim});
+  const auto a = torch::randn({1, L, c.action_dim});
+  const auto t0 = torch::zeros({1}, torch::kLong);
+  // Does the action at step t change when the states after t change?
+  const auto reads_later = [&](Cotpc& m, int64_t r, int64_t t) {
+    const auto cut = torch::full({1}, r, torch::kLong);
+    auto s2 = s.clone();
+    s2.slice(1, t + 1).add_(1.0);
+    return !torch::allclose(m->forward(s2, a, t0, cut).actions.select(1, t), m->forward(s, a, t0, cut).actions.select(1, t));
+  };
+  Cotpc reference = random_model(c);
+  EXPECT_TRUE(reads_later(reference, 6, 1));  // the reference's masks: step 1 reads s_2, s_3 through the key states
+  c.key_gate = true;
+  torch::manual_seed(3);
+  Cotpc gated = random_model(c);
+  for (int64_t r : {int64_t{0}, int64_t{6}, 2 * (L - 1)})
+    for (int64_t t = 0; t < L - 1; ++t) EXPECT_FALSE(reads_later(gated, r, t)) << "r " << r << " t " << t;
+  // Before the cut-off the key-state tokens reach no action; from it on they do.
+  const auto cut = torch::full({1}, 6, torch::kLong);
+  const auto base = gated->forward(s, a, t0, cut);
+  {
+    torch::NoGradGuard ng;
+    auto tokens = gated->named_parameters()["key_state_pos_emb"];
+    tokens.add_(torch::randn_like(tokens));  // not a constant: the blocks' LayerNorms remove that
+  }
+  const auto moved = gated->forward(s, a, t0, cut);
+  EXPECT_TRUE(torch::equal(moved.actions.slice(1, 0, 3), base.actions.slice(1, 0, 3)));
+  EXPECT_FALSE(torch::allclose(moved.actions.slice(1, 3), base.actions.slice(1, 3)));
+  // A rollout's call acts at the cut-off itself (its current state).
+  for (int64_t n : {int64_t{1}, int64_t{4}, L}) {
+    const auto full = gated->forward(s.slice(1, 0, n), a.slice(1, 0, n), t0, torch::full({1}, 2 * (n - 1), torch::kLong));
+    const auto last = gated->forward_last(s.slice(1, 0, n), a.slice(1, 0, n), t0);
+    EXPECT_TRUE(torch::allclose(last.actions.squeeze(1), full.actions.select(1, n - 1), 1e-5, 1e-6)) << "L " << n;
+  }
+}
+
 TEST(Cotpc, DtHasNoKeyStateTokens) {
   PolicyConfig c = reference_config(51, 0);
   Cotpc m(c);

@@ -259,6 +259,24 @@ TEST(PolicyConfigJson, CausalActionLossIsStoredOnlyWhenSet) {
   EXPECT_THROW(validate(c), ig::Error);  // only cotpc has key-state tokens
 }
 
+TEST(PolicyConfigJson, KeyGateIsStoredOnlyWhenSet) {
+  PolicyConfig c;
+  c.state_dim = 4;
+  c.num_keys = 2;
+  c.max_timestep = 10;
+  EXPECT_FALSE(to_json(c).contains("key_gate"));
+  EXPECT_FALSE(policy_config_from_json(to_json(c), "x.json").key_gate);
+  c.key_gate = true;
+  EXPECT_TRUE(policy_config_from_json(to_json(c), "x.json").key_gate);
+  EXPECT_EQ(schedule_overrides(c, "", 500), (std::vector<std::string>{"key-gate true"}));
+  c.causal_action_loss = true;
+  EXPECT_THROW(validate(c), ig::Error);  // one fix at a time
+  c.causal_action_loss = false;
+  c.arch = "dt";
+  c.num_keys = 0;
+  EXPECT_THROW(validate(c), ig::Error);  // only cotpc has key-state tokens
+}
+
 TEST_F(PolicyTraining, CausalActionLossTrainsOnlyStepsTheCutOffHasReached) {
   const auto d = load_training_data(data.demos, data.keys, 500, 0);
   PolicyConfig c = complete_config(small("cotpc"), d);

@@ -73,6 +73,13 @@ torch::Tensor CotpcImpl::attention_mask(const torch::Tensor& key_cutoff, int64_t
     const auto hidden = cols.unsqueeze(0) > (key_cutoff.unsqueeze(1) + K_);  // [B, T]
     const auto key_rows = torch::zeros({B, T}).masked_fill(hidden, -inf);
     mask.slice(2, 0, K_).copy_(key_rows.view({B, 1, 1, T}).expand({B, 1, K_, T}));
+    if (cfg_.key_gate) {
+      // PolicyConfig::key_gate: s/a rows before the cut-off (slot j < r) do
+      // not see the key-state columns, which hold slots up to r.
+      const auto before = torch::arange(slots, torch::kLong).unsqueeze(0) < key_cutoff.unsqueeze(1);  // [B, slots]
+      mask.slice(2, K_, T).slice(3, 0, K_).masked_fill_(before.view({B, 1, slots, 1}).expand({B, 1, slots, K_}),
+                                                      -inf);
+    }
   }
   return mask;
 }

@@ -11,6 +11,8 @@
 // tokens get neither. s/a tokens are causal and see every key-state token;
 // key-state tokens see each other and the s/a tokens up to slot r (training:
 // r = 2·randint(0, context) per window; evaluation: the current state).
+// With PolicyConfig::key_gate (not the reference) the s/a tokens before slot
+// r do not see the key-state tokens.
 // Actions are read at the state slots after a final LayerNorm; key states
 // from block `key_state_layer`'s outputs at the key-state tokens, without
 // LayerNorm.

@@ -38,7 +38,7 @@ bool used_by(const std::string& field, const PolicyConfig& c) {
   static const std::vector<std::string> transformer = {"context", "embed", "layers", "heads", "encoder_hidden",
                                                        "dropout"};
   static const std::vector<std::string> keys = {"key_loss_weight", "key_decoder_hidden", "key_state_layer",
-                                                "causal_action_loss"};
+                                                "causal_action_loss", "key_gate"};
   const auto in = [&field](const std::vector<std::string>& names) {
     return std::find(names.begin(), names.end(), field) != names.end();
   };
@@ -70,7 +70,7 @@ std::vector<std::string> schedule_overrides(const PolicyConfig& config, const st
     if (!used_by(it.key(), config)) continue;
     const bool from_schedule = it.key() == "steps" || it.key() == "batch" || it.key() == "warmup_steps";
     if (from_schedule && !named) continue;
-    // A field the defaults do not write (causal_action_loss: stored only when set) differs by being there.
+    // A field the defaults do not write (causal_action_loss, key_gate: stored only when set) differs by being there.
     if (!want.contains(it.key()) || *it != want.at(it.key())) out.push_back(flag_of(it.key()) + " " + flag_value(*it));
   }
   if (num_demos != PolicyTrainOptions{}.num_demos) out.push_back("num-demos " + std::to_string(num_demos));
