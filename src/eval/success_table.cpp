@@ -88,14 +88,25 @@ std::string overrides_suffix(const PolicyResults& r) {
 
 namespace {
 
-// What follows any row label of a run: its overrides, then (split_keys) its keys file.
-std::string row_suffix(const PolicyResults& r, bool split_keys) {
-  return overrides_suffix(r) + (split_keys ? keys_file_suffix(r) : std::string());
+// What follows any row label of a run: its overrides, then (split_keys) its
+// keys file, then (split_schedules) its schedule.
+std::string row_suffix(const PolicyResults& r, bool split_keys, bool split_schedules) {
+  std::string s = overrides_suffix(r) + (split_keys ? keys_file_suffix(r) : std::string());
+  if (split_schedules) s += " <" + (r.model.schedule.empty() ? std::string("no schedule") : r.model.schedule) + ">";
+  return s;
 }
 
 }  // namespace
 
-std::string method_label(const PolicyResults& r, bool split_keys) { return method_label(r) + row_suffix(r, split_keys); }
+bool schedules_differ(const std::vector<PolicyResults>& results) {
+  std::set<std::string> names;
+  for (const auto& r : results) names.insert(r.model.schedule);
+  return names.size() > 1;
+}
+
+std::string method_label(const PolicyResults& r, bool split_keys, bool split_schedules) {
+  return method_label(r) + row_suffix(r, split_keys, split_schedules);
+}
 
 namespace {
 
@@ -125,13 +136,14 @@ TableCell summarise(const std::vector<double>& v) {
   return c;
 }
 
-// The paper's method order (a method's rows split by overrides or keys file,
-// "M {...}" and "M [...]", in M's place); methods not named come after, alphabetically.
+// The paper's method order (a method's rows split by overrides, keys file or
+// schedule, "M {...}", "M [...]" and "M <...>", in M's place); methods not
+// named come after, alphabetically.
 std::vector<std::string> order_rows(std::set<std::string> present, const std::vector<std::string>& preferred) {
   std::vector<std::string> rows;
   for (const auto& p : preferred)
     for (auto it = present.begin(); it != present.end();)
-      if (*it == p || it->rfind(p + " [", 0) == 0 || it->rfind(p + " {", 0) == 0) {
+      if (*it == p || it->rfind(p + " [", 0) == 0 || it->rfind(p + " {", 0) == 0 || it->rfind(p + " <", 0) == 0) {
         rows.push_back(*it);
         it = present.erase(it);
       } else {
@@ -201,11 +213,13 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
   const std::vector<std::string> method_order = {"BC", "DT", "CoTPC (manual-rules)", "CoTPC (infoground)",
                                                  "CoTPC (oracle)"};
   // A row label: a run with hyperparameters away from its schedule is a row
-  // of its own, and so is each keys file when asked (an empty label: not in the table).
-  const auto per_keys_file = [&options](auto row_of) {
-    return [&options, row_of](const PolicyResults& r) {
+  // of its own, and so is each keys file when asked and each schedule when
+  // there are several (an empty label: not in the table).
+  const bool split_schedules = schedules_differ(results);
+  const auto per_keys_file = [&options, split_schedules](auto row_of) {
+    return [&options, split_schedules, row_of](const PolicyResults& r) {
       const std::string row = row_of(r);
-      return row.empty() ? row : row + row_suffix(r, options.split_keys);
+      return row.empty() ? row : row + row_suffix(r, options.split_keys, split_schedules);
     };
   };
   auto by_method = per_keys_file([](const PolicyResults& r) { return method_label(r); });

@@ -11,7 +11,8 @@
 // A method is "BC", "DT" or "CoTPC (<keys method>)", the keys method with
 // ", K n" when the keys were made from a spec other than the bundled one, and
 // " {<flag> <value>, ...}" after it for hyperparameters set away from the
-// run's schedule (overrides_suffix). A run is one
+// run's schedule (overrides_suffix), " <schedule>" last when the results span
+// more than one named schedule (schedules_differ). A run is one
 // (model directory, split); by default its newest evaluated checkpoint
 // counts (TableOptions::all_checkpoints: every evaluated checkpoint does).
 // Spread is the sample standard deviation over runs (0 for one run); n is
@@ -59,9 +60,13 @@ std::string keys_file_suffix(const PolicyResults& r);
 // its schedule (ModelInfo::overrides), "" otherwise: such a run never pools
 // with the schedule's runs, in any table.
 std::string overrides_suffix(const PolicyResults& r);
-// method_label with overrides_suffix, and keys_file_suffix when split_keys
-// (TableOptions::split_keys).
-std::string method_label(const PolicyResults& r, bool split_keys);
+// Whether `results` come from more than one named schedule (ModelInfo::schedule).
+// Then every row label gets " <schedule>" after the rest, in every table and
+// chart, so a cpu-short run never pools with cpu runs (a schedule is not a seed).
+bool schedules_differ(const std::vector<PolicyResults>& results);
+// method_label with overrides_suffix, keys_file_suffix when split_keys
+// (TableOptions::split_keys) and " <schedule>" when split_schedules.
+std::string method_label(const PolicyResults& r, bool split_keys, bool split_schedules = false);
 // The columns of `t` that hold at least one result, in order (what the
 // markdown and HTML tables show).
 std::vector<size_t> reached_columns(const SuccessTable& t);

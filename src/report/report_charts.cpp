@@ -164,8 +164,9 @@ json paraphrase_spread_chart(const GroundingResults& g, const ConceptSpec& spec,
 
 std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResults>& results, bool split_keys) {
   std::vector<CurvePoint> points;
+  const bool split_schedules = eval::schedules_differ(results);
   for (const auto& r : results) {
-    const std::string panel = r.task + " / " + r.split, method = eval::method_label(r, split_keys);
+    const std::string panel = r.task + " / " + r.split, method = eval::method_label(r, split_keys, split_schedules);
     auto it = std::find_if(points.begin(), points.end(), [&](const CurvePoint& p) {
       return p.panel == panel && p.method == method && p.step == r.model.step;
     });
@@ -178,6 +179,7 @@ std::vector<CurvePoint> learning_curve_points(const std::vector<eval::PolicyResu
 }
 
 json learning_curves_chart(const std::vector<eval::PolicyResults>& results, bool split_keys) {
+  const bool split_schedules = eval::schedules_differ(results);
   json values = json::array();
   std::vector<std::string> panels, methods;
   for (const auto& p : learning_curve_points(results, split_keys)) {
@@ -189,7 +191,7 @@ json learning_curves_chart(const std::vector<eval::PolicyResults>& results, bool
   for (const auto& r : results)
     values.push_back({{"kind", "run"},
                       {"panel", r.task + " / " + r.split},
-                      {"method", eval::method_label(r, split_keys)},
+                      {"method", eval::method_label(r, split_keys, split_schedules)},
                       {"seed", r.model.train_seed}, {"step", r.model.step}, {"success", 100.0 * r.success_rate()}});
   const json x = {{"field", "step"}, {"type", "quantitative"}, {"title", "training step"}};
   const json y = {{"field", "success"}, {"type", "quantitative"}, {"title", "success %"},

@@ -344,6 +344,27 @@ TEST(SuccessTable, ARunWithHyperparametersAwayFromItsScheduleIsARowOfItsOwn) {
   EXPECT_EQ(eval::success_tables(rs, split)[0].rows[3], eval::method_label(rs[2], true));
 }
 
+TEST(SuccessTable, RunsOfDifferentSchedulesNeverPool) {
+  auto run = [](const std::string& dir, const std::string& arch, const std::string& schedule, int successes) {
+    auto r = results(dir, arch, arch == "dt" ? "" : "oracle", "PickCube", "seen", 200, successes, 4);
+    r.model.schedule = schedule;
+    return r;
+  };
+  const std::vector<eval::PolicyResults> one = {run("a", "dt", "cpu", 4), run("b", "dt", "cpu", 2)};
+  EXPECT_FALSE(eval::schedules_differ(one));
+  EXPECT_EQ(eval::success_tables(one)[0].rows, (std::vector<std::string>{"DT"}));  // labels as before
+  const std::vector<eval::PolicyResults> two = {run("a", "dt", "cpu", 4), run("b", "dt", "cpu", 2),
+                                                run("c", "dt", "cpu-short", 0), run("d", "cotpc", "cpu", 3)};
+  EXPECT_TRUE(eval::schedules_differ(two));
+  const auto t = eval::success_tables(two);
+  EXPECT_EQ(t[0].rows, (std::vector<std::string>{"DT <cpu-short>", "DT <cpu>", "CoTPC (oracle) <cpu>"}));
+  EXPECT_DOUBLE_EQ(t[0].cells[1][0].mean, 75.0);  // a and b only
+  EXPECT_EQ(t[0].cells[1][0].n, 2);
+  EXPECT_DOUBLE_EQ(t[0].cells[0][0].mean, 0.0);
+  EXPECT_EQ(t[2].rows, (std::vector<std::string>{"oracle <cpu>"}));
+  EXPECT_EQ(eval::method_label(two[2], false, true), "DT <cpu-short>");
+}
+
 TEST(SuccessTable, KeysFromAnotherConceptSpecAreARowOfTheirOwn) {
   // TurnFaucet's bundled spec has K 5; the reference's key states are K 2.
   auto run = [](const std::string& dir, const std::string& keys, int64_t k, int successes) {
