@@ -240,41 +240,38 @@ TEST_F(PolicyTraining, CutoffProbeSeesLaterStepsOnlyThroughKeyStateTokens) {
   EXPECT_THROW(probe_key_cutoff(bc, d, 4, 0), ig::Error);
 }
 
-TEST(PolicyConfigJson, CausalActionLossIsStoredOnlyWhenSet) {
-  PolicyConfig c;
-  c.state_dim = 4;
-  c.num_keys = 2;
-  c.max_timestep = 10;
-  // Reference-loss configs are byte for byte those written before the option (run identities, resumes).
-  EXPECT_FALSE(to_json(c).contains("causal_action_loss"));
-  EXPECT_FALSE(policy_config_from_json(to_json(c), "x.json").causal_action_loss);
-  c.causal_action_loss = true;
-  EXPECT_TRUE(to_json(c).at("causal_action_loss").get<bool>());
-  EXPECT_TRUE(policy_config_from_json(to_json(c), "x.json").causal_action_loss);
-  auto bad = to_json(c);
-  bad["causal_action_loss"] = "yes";
-  EXPECT_THROW(policy_config_from_json(bad, "x.json"), ig::Error);
-  c.arch = "dt";
-  c.num_keys = 0;
-  EXPECT_THROW(validate(c), ig::Error);  // only cotpc has key-state tokens
-}
-
-TEST(PolicyConfigJson, KeyGateIsStoredOnlyWhenSet) {
-  PolicyConfig c;
-  c.state_dim = 4;
-  c.num_keys = 2;
-  c.max_timestep = 10;
-  EXPECT_FALSE(to_json(c).contains("key_gate"));
-  EXPECT_FALSE(policy_config_from_json(to_json(c), "x.json").key_gate);
-  c.key_gate = true;
-  EXPECT_TRUE(policy_config_from_json(to_json(c), "x.json").key_gate);
-  EXPECT_EQ(schedule_overrides(c, "", 500), (std::vector<std::string>{"key-gate true"}));
-  c.causal_action_loss = true;
-  EXPECT_THROW(validate(c), ig::Error);  // one fix at a time
-  c.causal_action_loss = false;
-  c.arch = "dt";
-  c.num_keys = 0;
-  EXPECT_THROW(validate(c), ig::Error);  // only cotpc has key-state tokens
+// The options away from the reference (--causal-action-loss, --key-gate) are
+// stored only when set, so reference configs are byte for byte those written
+// before them (run identities, resumes); cotpc only; one at a time.
+TEST(PolicyConfigJson, OptionsAwayFromTheReferenceAreStoredOnlyWhenSet) {
+  struct Option {
+    std::string field, flag;
+    bool PolicyConfig::*member;
+  };
+  const std::vector<Option> options = {{"causal_action_loss", "causal-action-loss", &PolicyConfig::causal_action_loss},
+                                       {"key_gate", "key-gate", &PolicyConfig::key_gate}};
+  PolicyConfig reference;
+  reference.state_dim = 4;
+  reference.num_keys = 2;
+  reference.max_timestep = 10;
+  for (const auto& o : options) {
+    PolicyConfig c = reference;
+    EXPECT_FALSE(to_json(c).contains(o.field));
+    EXPECT_FALSE(policy_config_from_json(to_json(c), "x.json").*o.member);
+    c.*o.member = true;
+    EXPECT_TRUE(to_json(c).at(o.field).get<bool>());
+    EXPECT_TRUE(policy_config_from_json(to_json(c), "x.json").*o.member);
+    EXPECT_EQ(schedule_overrides(c, "", 500), (std::vector<std::string>{o.flag + " true"}));
+    auto bad = to_json(c);
+    bad[o.field] = "yes";
+    EXPECT_THROW(policy_config_from_json(bad, "x.json"), ig::Error) << o.field;
+    c.arch = "dt";
+    c.num_keys = 0;
+    EXPECT_THROW(validate(c), ig::Error) << o.field;  // only cotpc has key-state tokens
+  }
+  PolicyConfig both = reference;
+  both.causal_action_loss = both.key_gate = true;
+  EXPECT_THROW(validate(both), ig::Error);
 }
 
 TEST_F(PolicyTraining, CausalActionLossTrainsOnlyStepsTheCutOffHasReached) {
