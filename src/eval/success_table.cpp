@@ -235,13 +235,12 @@ std::vector<SuccessTable> success_tables(const std::vector<PolicyResults>& resul
     if (keys == "infoground") return std::string("VLM + KSL-Net + MIB (InfoGround)");
     return std::string();
   });
+  // Table 4 as the paper lays it out: each task's seen and unseen side by side.
   std::vector<Column> both;
-  for (const auto* cs : {&seen, &unseen})
-    for (const auto& c : *cs)
-      if (c.rate == "success" && c.task != "TurnFaucet")
-        both.push_back({c.label + " " + c.split, c.task, c.split, c.rate});
-  both.push_back({"Faucet seen", "TurnFaucet", "seen", "success"});
-  both.push_back({"Faucet unseen", "TurnFaucet", "unseen", "success"});
+  for (const auto& [label, task] : std::vector<std::pair<std::string, std::string>>{
+           {"PickCube", "PickCube"}, {"StackCube", "StackCube"}, {"Faucet", "TurnFaucet"},
+           {"Peg insert", "PegInsertionSide"}})
+    for (const char* split : {"seen", "unseen"}) both.push_back({label + " " + split, task, split, "success"});
   return {
       build("Table 1: success % on seen configurations", seen, runs, by_method, method_order),
       build("Table 2: success % on unseen configurations (TurnFaucet also zero-shot)", unseen, runs, by_method,

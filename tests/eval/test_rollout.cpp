@@ -385,6 +385,10 @@ TEST(SuccessTable, KeysFromAnotherConceptSpecAreARowOfTheirOwn) {
   EXPECT_EQ(t[2].rows, (std::vector<std::string>{"infoground", "oracle", "infoground, K 2", "oracle, K 2"}));
   // Table 4 compares the bundled spec's VLM groundings only.
   EXPECT_EQ(t[3].rows, (std::vector<std::string>{"VLM + KSL-Net + MIB (InfoGround)"}));
+  // laid out as the paper's Table 4: each task's seen and unseen side by side
+  EXPECT_EQ(t[3].columns, (std::vector<std::string>{"PickCube seen", "PickCube unseen", "StackCube seen",
+                                                    "StackCube unseen", "Faucet seen", "Faucet unseen",
+                                                    "Peg insert seen", "Peg insert unseen"}));
 }
 
 TEST(SuccessTable, KeysFromAnotherSpecAreNamedByTheirSpecWhateverTheirK) {
