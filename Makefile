@@ -24,6 +24,7 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 600
 
 bench: build
+	bash scripts/setup.sh --bench
 	bash scripts/bench.sh $(BUILD)
 
 clean:

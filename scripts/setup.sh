@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package infoground needs. Idempotent: a second run
 # installs nothing and exits quickly.
+# Usage: scripts/setup.sh [--bench]   (--bench: also what `make bench` needs)
 set -euo pipefail
 
 PACKAGES=(
@@ -25,6 +26,9 @@ PACKAGES=(
   nodejs                  # report: npm installs the charting library it inlines (package-lock.json)
   chromium                # report: the browser test renders the page headless and checks its charts
 )
+# `make bench` only: bench_policy times the reference CoTPC (COTPC_SRC) on
+# Debian's PyTorch under /usr/bin/python3; not needed to build or test.
+[ "${1:-}" = --bench ] && PACKAGES+=(python3-torch)
 # npm is its own Debian package, but a nodejs from elsewhere may carry (and
 # conflict with) it: ask for it only when no npm is on PATH.
 command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
