@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Regenerate the policy tables in README.md from the committed results.
 
 Usage: scripts/readme_policy_tables.py PROGRAM   (run from anywhere)
