@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "data/key_events.h"
+#include "ground/keys_for_demos.h"
 
 namespace ig {
 
@@ -59,10 +60,7 @@ KeyTruth true_key_times(const Keys& keys, const std::string& keys_path, const De
          "has K = " + std::to_string(keys.K()) + " concepts, the spec " + spec_path + " has " + std::to_string(spec.K()));
   if (spec.task != demos.task())
     fail(spec_path, "task", "is '" + spec.task + "', the demo file " + demos.path() + " is " + demos.task());
-  if (demos.size() != keys.N())
-    fail(keys_path, "trajectories",
-         "has " + std::to_string(keys.N()) + " trajectories, the demo file " + demos.path() + " has " +
-             std::to_string(demos.size()));
+  check_keys_for_demos(keys, keys_path, demos);
   KeyTruth truth;
   const auto phases = expert_phase_names(demos.env_info(), demos.path());
   truth.outside = phases.empty();
@@ -79,12 +77,6 @@ KeyTruth true_key_times(const Keys& keys, const std::string& keys_path, const De
   }
   for (int64_t i = 0; i < demos.size(); ++i) {
     const Episode ep = demos.read(i);
-    const auto& tr = keys.trajectories[i];
-    if (tr.episode_id != ep.episode_id || tr.length != ep.length())
-      fail(keys_path, "trajectories[" + std::to_string(i) + "]",
-           "is episode " + std::to_string(tr.episode_id) + " of length " + std::to_string(tr.length) +
-               ", the demo file's is episode " + std::to_string(ep.episode_id) + " of length " +
-               std::to_string(ep.length()) + " (keys computed on other demos?)");
     try {
       truth.times.push_back(key_event_times(ep, phases, truth.events, demos.path()));
       truth.episodes.push_back(i);

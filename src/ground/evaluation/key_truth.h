@@ -48,7 +48,7 @@ struct KeyTruth {
 
 // Checks first that the keys belong to these demos and this spec (K, task,
 // N, and every trajectory's episode id and length); errors name `keys_path`
-// or `spec_path` and the field ("keys computed on other demos?"). No
+// or `spec_path` and the field ("keys for other demos?", ground/keys_for_demos.h). No
 // concept or no episode left to measure is an error too.
 KeyTruth true_key_times(const Keys& keys, const std::string& keys_path, const DemoReader& demos,
                         const ConceptSpec& spec, const std::string& spec_path);

@@ -8,6 +8,7 @@
 #include "core/seeded_random.h"
 #include "data/demo_file.h"
 #include "ground/keys_file.h"
+#include "ground/keys_for_demos.h"
 #include "sim/tasks/episode_faucet.h"
 
 namespace ig::policy {
@@ -41,25 +42,6 @@ std::string faucet_group(const nlohmann::json& episode) {
       .id;
 }
 
-void check_keys_match(const Keys& keys, const DemoReader& demos, const std::string& keys_path) {
-  const auto& eps = demos.meta().at("episodes");
-  if (keys.N() != demos.size())
-    fail(keys_path, "trajectories", std::to_string(keys.N()) + " trajectories, but " + demos.path() + " holds " +
-                                        std::to_string(demos.size()) + " (keys for other demos?)");
-  for (int64_t i = 0; i < keys.N(); ++i) {
-    const auto& t = keys.trajectories[static_cast<size_t>(i)];
-    const int64_t id = eps[static_cast<size_t>(i)].value("episode_id", int64_t{-1});
-    if (t.episode_id != id)
-      fail(keys_path, "trajectories[" + std::to_string(i) + "].episode_id",
-           std::to_string(t.episode_id) + ", but episode " + std::to_string(i) + " of " + demos.path() + " is " +
-               std::to_string(id) + " (keys for other demos?)");
-    if (t.length != demos.layout(i).length)
-      fail(keys_path, "trajectories[" + std::to_string(i) + "].length",
-           std::to_string(t.length) + ", but episode " + std::to_string(id) + " of " + demos.path() + " has " +
-               std::to_string(demos.layout(i).length) + " actions (keys for other demos?)");
-  }
-}
-
 // The key states of p: its obs rows at `indices`, in order.
 void gather_key_states(PolicyDemo& p, const std::vector<int64_t>& indices) {
   const int64_t S = p.obs.dim(1);
@@ -88,7 +70,7 @@ TrainingData load_training_data(const std::string& demos_path, const std::string
     d.keys_method = kAllStates;
   } else if (!keys_path.empty()) {
     keys = read_keys(keys_path);
-    check_keys_match(keys, reader, keys_path);
+    check_keys_for_demos(keys, keys_path, reader);
     if (!keys.task.empty() && keys.task != d.task)
       fail(keys_path, "task", "'" + keys.task + "', but " + demos_path + " is " + d.task);
     d.keys_path = keys_path;
